@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Kinetic-energy decay of the 2D Taylor-Green vortex against exp(-4 nu k^2 t).
+
+    check_decay.py ke.dat --nu 1e-6 --L 1e-3 [--tol 0.02] [--png ke.png]
+
+ke.dat is written by in.taylor_green (columns: time, KE, KE_exact). The decay rate is the
+least-squares slope of ln KE against t; its relative error against 4 nu k^2 (k = 2 pi/L) must
+be below --tol (MODEL.md sec. 5, issue 3: 2% at 64 particles per period).
+"""
+import argparse
+import sys
+
+import numpy as np
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('ke')
+    ap.add_argument('--nu', type=float, default=1e-6)
+    ap.add_argument('--L', type=float, default=1e-3)
+    ap.add_argument('--tol', type=float, default=None)
+    ap.add_argument('--png', default=None)
+    a = ap.parse_args()
+
+    d = np.loadtxt(a.ke, comments='#', ndmin=2)
+    t, ke = d[:, 0], d[:, 1]
+    k = 2 * np.pi / a.L
+    rate_exact = 4 * a.nu * k**2
+    rate = -np.polyfit(t, np.log(ke), 1)[0]
+    err = abs(rate - rate_exact) / rate_exact
+    print(f'taylor-green: KE decay rate {rate:.6g} 1/s, exact 4 nu k^2 = {rate_exact:.6g} 1/s, '
+          f'relative error {err:.5f} ({len(t)} samples to t = {t[-1]:.4g} s)')
+    if a.png:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 3.6))
+        ax.semilogy(t * 1e3, ke / ke[0], 'o', ms=3, label='SPH (sph/quintic/viscous)')
+        ax.semilogy(t * 1e3, np.exp(-rate_exact * t), '-', label=r'$\exp(-4\nu k^2 t)$')
+        ax.set_xlabel('t (ms)')
+        ax.set_ylabel('KE / KE(0)')
+        ax.set_title(f'Taylor-Green decay: rate error {100 * err:.2f}%')
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=110)
+        print('wrote', a.png)
+    if a.tol is not None:
+        ok = err <= a.tol
+        print(f'{"PASS" if ok else "FAIL"}: decay-rate error {err:.5f}, tolerance {a.tol}')
+        sys.exit(0 if ok else 1)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,19 @@
+# The SPHDEM plugin. Its file name ends in 'plugin.so', so LAMMPS autoloads it from any
+# directory in LAMMPS_PLUGIN_PATH.
+set(SPHDEM_STYLE_SOURCES
+  pair_sph_quintic_viscous.cpp
+  fix_sph_predcorr.cpp)
+
+add_library(sphdemplugin MODULE sphdem_plugin.cpp ${SPHDEM_STYLE_SOURCES})
+target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+                                                "${LAMMPS_HEADER_DIR}/OPENMP")
+target_link_libraries(sphdemplugin PRIVATE lammps)
+target_compile_options(sphdemplugin PRIVATE -Wall -Wextra)
+set_target_properties(sphdemplugin PROPERTIES
+  PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugins"
+  LINK_FLAGS "-rdynamic")
+
+# header-only physics, for unit tests that need no LAMMPS
+add_library(sphdem_physics INTERFACE)
+target_include_directories(sphdem_physics INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,322 @@
+/* ----------------------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+
+   fix sph/predcorr: single-evaluation predictor-corrector of x, v and rho (KAU13 eq. 9-10).
+   The steps themselves are in physics/sphdem_predcorr.h.
+------------------------------------------------------------------------- */
+
+#include "fix_sph_predcorr.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair.h"
+#include "update.h"
+
+#include "pair_sph_quintic_viscous.h"
+#include "physics/sphdem_predcorr.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using SPHDEM::PredictorCorrector;
+using SPHDEM::TimestepLimits;
+
+/* ----------------------------------------------------------------------
+   fix ID group sph/predcorr [move yes|no] [check warn|error|none]
+------------------------------------------------------------------------- */
+
+FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), prev_valid(0), state(nullptr),
+    sph(nullptr)
+{
+  if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
+    error->all(FLERR,
+               "Fix sph/predcorr needs per-atom density: use atom_style sph, or "
+               "atom_style hybrid sphere sph");
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "move") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr move", error);
+      move_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "check") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr check", error);
+      if (strcmp(arg[iarg + 1], "warn") == 0)
+        check_mode = CHECK_WARN;
+      else if (strcmp(arg[iarg + 1], "error") == 0)
+        check_mode = CHECK_ERROR;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        check_mode = CHECK_NONE;
+      else
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr check must be warn, error or none, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Unknown fix sph/predcorr keyword {}", arg[iarg]);
+    }
+  }
+
+  time_integrate = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 0;
+  for (double &l : limits) l = 0.0;
+
+  FixSPHPredCorr::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < NSTATE; k++) state[i][k] = 0.0;
+}
+
+FixSPHPredCorr::~FixSPHPredCorr()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+}
+
+int FixSPHPredCorr::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPredCorr::init()
+{
+  dtv = update->dt;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix sph/predcorr does not support run_style respa");
+  sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
+  if (!sph)
+    error->all(FLERR,
+               "Fix sph/predcorr needs pair_style sph/quintic/viscous (alone or in a hybrid)");
+}
+
+void FixSPHPredCorr::reset_dt()
+{
+  dtv = update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   the first run starts the predictor from the rates at y_0 (an Euler half step);
+   later runs and restarts continue with the stored rates of the previous step
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::setup(int /*vflag*/)
+{
+  if (!prev_valid) store_rates();
+  prev_valid = 1;
+  check_timestep();
+}
+
+void FixSPHPredCorr::store_rates()
+{
+  double **f = atom->f;
+  double *drho = atom->drho;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double minv = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+    state[i][4] = f[i][0] * minv;
+    state[i][5] = f[i][1] * minv;
+    state[i][6] = f[i][2] * minv;
+    state[i][7] = drho[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPredCorr::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double *rho = atom->rho;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *s = state[i];
+    if (move_flag) {
+      for (int d = 0; d < 3; d++) {
+        PredictorCorrector::predict_position(x[i][d], v[i][d], dtv);
+        PredictorCorrector::predict(v[i][d], s[d], s[4 + d], dtv);
+      }
+    }
+    PredictorCorrector::predict(rho[i], s[3], s[7], dtv);
+  }
+}
+
+void FixSPHPredCorr::final_integrate()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *rho = atom->rho;
+  double *drho = atom->drho;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *s = state[i];
+    const double minv = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+    if (move_flag) {
+      for (int d = 0; d < 3; d++) {
+        const double a = f[i][d] * minv;
+        PredictorCorrector::correct_position(x[i][d], v[i][d], s[d], dtv);
+        PredictorCorrector::correct(v[i][d], s[d], a, dtv);
+        s[4 + d] = a;
+      }
+    }
+    PredictorCorrector::correct(rho[i], s[3], drho[i], dtv);
+    s[7] = drho[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   time-step limits of MODEL.md sec. 5, printed at setup; warn or stop above the smallest
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::check_timestep()
+{
+  double **v = atom->v;
+  double *rho = atom->rho;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  double local[4] = {TimestepLimits::NONE, TimestepLimits::NONE, TimestepLimits::NONE, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int t = type[i];
+    const double h = sph->h_of(t, t);
+    if (!(h > 0.0)) continue;
+    const double vmag = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double c = sph->eos_of(t).c0;
+    const double amag =
+        sqrt(state[i][4] * state[i][4] + state[i][5] * state[i][5] + state[i][6] * state[i][6]);
+    local[0] = MIN(local[0], TimestepLimits::cfl(h, c, vmag));
+    local[1] = MIN(local[1], TimestepLimits::viscous(h, sph->mu_of(t) / rho[i]));
+    local[2] = MIN(local[2], TimestepLimits::force(h, amag));
+    local[3] = 1.0;
+  }
+  double global[4];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&local[3], &global[3], 1, MPI_DOUBLE, MPI_MAX, world);
+  limits[0] = global[0];
+  limits[1] = global[1];
+  limits[2] = global[2];
+  limits[3] = MIN(global[0], MIN(global[1], global[2]));
+  limits[4] = dtv;
+  if (check_mode == CHECK_NONE || global[3] == 0.0) return;
+
+  auto show = [](double l) {
+    return l >= TimestepLimits::NONE ? std::string("none") : fmt::format("{:.4g}", l);
+  };
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix sph/predcorr: timestep {:.4g}, limits: CFL {}, viscous {}, force {}\n",
+                   dtv, show(limits[0]), show(limits[1]), show(limits[2]));
+  if (dtv > limits[3]) {
+    const std::string msg =
+        fmt::format("Fix sph/predcorr: timestep {:.4g} exceeds the stability limit {:.4g} (CFL {}, "
+                    "viscous {}, force {})",
+                    dtv, limits[3], show(limits[0]), show(limits[1]), show(limits[2]));
+    if (check_mode == CHECK_ERROR) error->all(FLERR, msg);
+    if (comm->me == 0) error->warning(FLERR, msg);
+  }
+}
+
+double FixSPHPredCorr::compute_vector(int n)
+{
+  return limits[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHPredCorr::memory_usage()
+{
+  return (double) atom->nmax * NSTATE * sizeof(double);
+}
+
+void FixSPHPredCorr::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, NSTATE, "sph/predcorr:state");
+}
+
+void FixSPHPredCorr::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NSTATE; k++) state[j][k] = state[i][k];
+}
+
+int FixSPHPredCorr::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NSTATE; k++) buf[k] = state[i][k];
+  return NSTATE;
+}
+
+int FixSPHPredCorr::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = buf[k];
+  return NSTATE;
+}
+
+int FixSPHPredCorr::pack_restart(int i, double *buf)
+{
+  buf[0] = NSTATE + 1;
+  for (int k = 0; k < NSTATE; k++) buf[k + 1] = state[i][k];
+  return NSTATE + 1;
+}
+
+void FixSPHPredCorr::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NSTATE; k++) state[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixSPHPredCorr::size_restart(int /*nlocal*/)
+{
+  return NSTATE + 1;
+}
+
+int FixSPHPredCorr::maxsize_restart()
+{
+  return NSTATE + 1;
+}
+
+void FixSPHPredCorr::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    int size = sizeof(double);
+    double flag = prev_valid;
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&flag, sizeof(double), 1, fp);
+  }
+}
+
+void FixSPHPredCorr::restart(char *buf)
+{
+  auto *list = (double *) buf;
+  prev_valid = static_cast<int>(list[0]);
+}

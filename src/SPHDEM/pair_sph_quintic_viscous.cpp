@@ -1,0 +1,641 @@
+/* ----------------------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+
+   pair_style sph/quintic/viscous: weakly compressible viscous SPH with the quintic kernel.
+   The formulas live in physics/ (kernel, equation of state, SPH stress); this file holds the
+   LAMMPS glue: coefficients, the neighbour loops, communication and restart.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_quintic_viscous.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include "physics/sphdem_sph_stress.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using SPHDEM::QuinticKernel;
+using SPHDEM::SymTensor;
+
+namespace {
+enum { COMM_EPS = 0 };
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
+    Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
+    hcoeff(nullptr), nmax(0), eps(nullptr), sfac(nullptr), pressure(nullptr), ncomp(6),
+    comm_stage(COMM_EPS)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  one_coeff = 0;
+  manybody_flag = 0;
+  comm_forward = 0;
+  comm_reverse = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHQuinticViscous::~PairSPHQuinticViscous()
+{
+  memory->destroy(eps);
+  memory->destroy(sfac);
+  memory->destroy(pressure);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(hcoeff);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(hcoeff, n, n, "pair:h");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      hcoeff[i][j] = 0.0;
+    }
+  eos.assign(n, SPHDEM::TaitEOS());
+  mu.assign(n, 0.0);
+  material_set.assign(n, 0);
+  kern.assign((size_t) n * n, QuinticKernel());
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::settings(int narg, char **arg)
+{
+  visc_request = VISC_FULL;
+  trace_factor = 2.0 / 3.0;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "viscosity") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous viscosity", error);
+      if (strcmp(arg[iarg + 1], "full") == 0)
+        visc_request = VISC_FULL;
+      else if (strcmp(arg[iarg + 1], "morris") == 0)
+        visc_request = VISC_MORRIS;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair_style sph/quintic/viscous viscosity form {}: use full or morris",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "trace") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous trace", error);
+      trace_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (trace_factor < 0.0 || trace_factor > 1.0)
+        error->all(FLERR, iarg + 1, "Pair_style sph/quintic/viscous trace must be in [0,1], got {}",
+                   trace_factor);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "Unknown pair_style sph/quintic/viscous keyword {}", arg[iarg]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a diagonal block)
+   pair_coeff I J h                        smoothing length of a mixed pair only
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::coeff(int narg, char **arg)
+{
+  if (narg != 3 && narg != 6 && narg != 8)
+    error->all(FLERR,
+               "Incorrect args for pair_coeff sph/quintic/viscous: expected "
+               "'I J rho0 c0 mu h [gamma g]' or 'I J h'");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double h = utils::numeric(FLERR, arg[narg == 3 ? 2 : 5], false, lmp);
+  if (!(h > 0.0))
+    error->all(FLERR, narg == 3 ? 2 : 5,
+               "Pair_coeff sph/quintic/viscous: smoothing length h must be > 0, got {}", h);
+
+  if (narg >= 6) {
+    if (ilo != jlo || ihi != jhi)
+      error->all(FLERR,
+                 "Pair_coeff sph/quintic/viscous: material (rho0 c0 mu) is per type; give "
+                 "it as 'I I ...' or '* * ...', and a mixed pair as 'I J h'");
+    const double rho0 = utils::numeric(FLERR, arg[2], false, lmp);
+    const double c0 = utils::numeric(FLERR, arg[3], false, lmp);
+    const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
+    int gamma = 7;
+    if (narg == 8) {
+      if (strcmp(arg[6], "gamma") != 0)
+        error->all(FLERR, 6, "Unknown pair_coeff sph/quintic/viscous keyword {}", arg[6]);
+      gamma = utils::inumeric(FLERR, arg[7], false, lmp);
+    }
+    if (!(rho0 > 0.0))
+      error->all(FLERR, 2, "Pair_coeff sph/quintic/viscous: rho0 must be > 0, got {}", rho0);
+    if (!(c0 > 0.0))
+      error->all(FLERR, 3, "Pair_coeff sph/quintic/viscous: c0 must be > 0, got {}", c0);
+    if (!(mu_one >= 0.0))
+      error->all(FLERR, 4, "Pair_coeff sph/quintic/viscous: viscosity mu must be >= 0, got {}",
+                 mu_one);
+    if (gamma < 1 || gamma > 15)
+      error->all(FLERR, 7,
+                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in 1..15, got {}",
+                 gamma);
+    for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, mu_one, gamma);
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      hcoeff[i][j] = h;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (no I <= J pair)");
+}
+
+void PairSPHQuinticViscous::set_material(int i, double rho0, double c0, double mu_one, int gamma)
+{
+  eos[i].set(rho0, c0, gamma);
+  mu[i] = mu_one;
+  material_set[i] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::init_style()
+{
+  if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
+    error->all(FLERR,
+               "Pair sph/quintic/viscous needs per-atom density and density rate: use "
+               "atom_style sph, or atom_style hybrid sphere sph");
+  if (!comm->ghost_velocity)
+    error->all(FLERR,
+               "Pair sph/quintic/viscous needs ghost-atom velocities: add 'comm_modify vel yes'");
+  dim = domain->dimension;
+  if (atom->rmass_flag == 0 && atom->mass == nullptr)
+    error->all(FLERR, "Pair sph/quintic/viscous needs per-type or per-atom masses");
+
+  // skip what the deck does not ask for: no strain-rate pass and no communication when mu = 0
+  double mumax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (material_set[i]) mumax = MAX(mumax, mu[i]);
+  visc_mode = (mumax > 0.0) ? visc_request : VISC_NONE;
+  ncomp = (dim == 2) ? SymTensor<2>::N : SymTensor<3>::N;
+  comm_forward = (visc_mode == VISC_FULL) ? ncomp : 0;
+  comm_reverse = (visc_mode == VISC_FULL) ? ncomp : 0;
+
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHQuinticViscous::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (!material_set[i] || !material_set[j])
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Pair sph/quintic/viscous: no coefficients for type pair {} {}; give the "
+                 "material of both types ('pair_coeff I I rho0 c0 mu h') or 'pair_coeff {} {} h'",
+                 i, j, i, j);
+    hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
+  }
+  if ((i != j) && (!material_set[i] || !material_set[j]))
+    error->all(
+        FLERR, Error::NOLASTLINE,
+        "Pair sph/quintic/viscous: type {} has no material; give 'pair_coeff {} {} rho0 c0 mu h'",
+        material_set[i] ? j : i, material_set[i] ? j : i, material_set[i] ? j : i);
+  if (i == j && !material_set[i])
+    error->all(
+        FLERR, Error::NOLASTLINE,
+        "Pair sph/quintic/viscous: type {} has no material; give 'pair_coeff {} {} rho0 c0 mu h'",
+        i, i, i);
+
+  hcoeff[j][i] = hcoeff[i][j];
+  const int n = atom->ntypes + 1;
+  kern[(size_t) i * n + j].set(hcoeff[i][j], domain->dimension);
+  kern[(size_t) j * n + i] = kern[(size_t) i * n + j];
+  return kern[(size_t) i * n + j].cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::grow_peratom()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(eps);
+  memory->destroy(sfac);
+  memory->destroy(pressure);
+  memory->create(eps, nmax, ncomp, "pair:eps");
+  memory->create(sfac, (bigint) nmax * ncomp, "pair:sfac");
+  memory->create(pressure, nmax, "pair:pressure");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_peratom();
+  const int newton = force->newton_pair;
+
+  if (visc_mode == VISC_FULL) {
+    if (dim == 2) {
+      if (newton)
+        strain_rate_pass<1, 2>();
+      else
+        strain_rate_pass<0, 2>();
+    } else {
+      if (newton)
+        strain_rate_pass<1, 3>();
+      else
+        strain_rate_pass<0, 3>();
+    }
+  }
+  if (dim == 2)
+    stress_pass<2>(visc_mode);
+  else
+    stress_pass<3>(visc_mode);
+
+#define SPHDEM_EVAL(V, D) \
+  if (evflag) {           \
+    if (newton)           \
+      eval<1, 1, V, D>(); \
+    else                  \
+      eval<1, 0, V, D>(); \
+  } else {                \
+    if (newton)           \
+      eval<0, 1, V, D>(); \
+    else                  \
+      eval<0, 0, V, D>(); \
+  }
+
+  if (dim == 2) {
+    if (visc_mode == VISC_FULL) {
+      SPHDEM_EVAL(VISC_FULL, 2)
+    } else if (visc_mode == VISC_MORRIS) {
+      SPHDEM_EVAL(VISC_MORRIS, 2)
+    } else {
+      SPHDEM_EVAL(VISC_NONE, 2)
+    }
+  } else {
+    if (visc_mode == VISC_FULL) {
+      SPHDEM_EVAL(VISC_FULL, 3)
+    } else if (visc_mode == VISC_MORRIS) {
+      SPHDEM_EVAL(VISC_MORRIS, 3)
+    } else {
+      SPHDEM_EVAL(VISC_NONE, 3)
+    }
+  }
+#undef SPHDEM_EVAL
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   pass 1 (full viscosity only): strain-rate tensor of every local atom, then its ghosts
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR, int DIM> void PairSPHQuinticViscous::strain_rate_pass()
+{
+  constexpr int NC = SymTensor<DIM>::N;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const double *const rho = atom->rho;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + (NEWTON_PAIR ? atom->nghost : 0);
+  const int ntp1 = atom->ntypes + 1;
+  const QuinticKernel *const K = kern.data();
+  double *const e = eps[0];
+
+  memset(e, 0, sizeof(double) * (size_t) nall * NC);
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
+    const double voli = (rmass ? rmass[i] : mass[itype]) / rho[i];
+    const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
+    double ei[NC] = {0.0};
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = (DIM == 3) ? zi - x[j][2] : 0.0;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int jtype = type[j];
+      const QuinticKernel &k = Ki[jtype];
+      if (rsq >= k.cutsq) continue;
+      const double dWr = k.dW_over_r(sqrt(rsq));
+      const double g[3] = {delx * dWr, dely * dWr, delz * dWr};
+      const double vji[3] = {v[j][0] - vi[0], v[j][1] - vi[1], (DIM == 3) ? v[j][2] - vi[2] : 0.0};
+      double pair[NC] = {0.0};
+      SPHDEM::add_strain_pair<DIM>(pair, 1.0, vji, g);
+      const double volj = (rmass ? rmass[j] : mass[jtype]) / rho[j];
+      for (int c = 0; c < NC; c++) ei[c] += volj * pair[c];
+      if (NEWTON_PAIR || j < nlocal) {
+        double *ej = e + (size_t) j * NC;
+        for (int c = 0; c < NC; c++) ej[c] += voli * pair[c];
+      }
+    }
+    double *eo = e + (size_t) i * NC;
+    for (int c = 0; c < NC; c++) eo[c] += ei[c];
+  }
+
+  comm_stage = COMM_EPS;
+  if (NEWTON_PAIR) comm->reverse_comm(this);
+  for (int i = 0; i < nlocal; i++)
+    SPHDEM::finish_strain_rate<DIM>(e + (size_t) i * NC, trace_factor);
+  comm->forward_comm(this);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom pressure and sigma/rho^2 for local and ghost atoms
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
+{
+  constexpr int NC = SymTensor<DIM>::N;
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    const int itype = type[i];
+    const double p = eos[itype].pressure(rho[i]);
+    pressure[i] = p;
+    if (mode == VISC_FULL) {
+      SPHDEM::stress_over_rhosq<DIM>(sfac + (size_t) i * NC, p, mu[itype], eps[i], rho[i]);
+    } else {
+      sfac[i] = -p / (rho[i] * rho[i]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 2: momentum (eq. 5) and continuity (eq. 7)
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void PairSPHQuinticViscous::eval()
+{
+  constexpr int NC = (VISC == VISC_FULL) ? SymTensor<DIM>::N : 1;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = atom->f;
+  const double *const rho = atom->rho;
+  double *const drho = atom->drho;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const QuinticKernel *const K = kern.data();
+  const double *const S = sfac;
+  const double *const muv = mu.data();
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double rhoi = rho[i];
+    const double *const Si = S + (size_t) i * NC;
+    const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = (DIM == 3) ? zi - x[j][2] : 0.0;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int jtype = type[j];
+      const QuinticKernel &k = Ki[jtype];
+      if (rsq >= k.cutsq) continue;
+      const double dWr = k.dW_over_r(sqrt(rsq));
+      const double mj = rmass ? rmass[j] : mass[jtype];
+      const double mimj = mi * mj;
+      const double gx = delx * dWr, gy = dely * dWr, gz = delz * dWr;
+      const double vijx = vxi - v[j][0], vijy = vyi - v[j][1];
+      const double vijz = (DIM == 3) ? vzi - v[j][2] : 0.0;
+      const double vdotg = vijx * gx + vijy * gy + vijz * gz;
+
+      double fx, fy, fz;
+      const double *const Sj = S + (size_t) j * NC;
+      if (VISC == VISC_FULL) {
+        double Ssum[NC], t[3];
+        for (int c = 0; c < NC; c++) Ssum[c] = Si[c] + Sj[c];
+        const double g[3] = {gx, gy, gz};
+        SPHDEM::sym_dot<DIM>(t, Ssum, g);
+        fx = mimj * t[0];
+        fy = mimj * t[1];
+        fz = (DIM == 3) ? mimj * t[2] : 0.0;
+      } else {
+        const double fp = mimj * (Si[0] + Sj[0]);
+        fx = fp * gx;
+        fy = fp * gy;
+        fz = fp * gz;
+        if (VISC == VISC_MORRIS) {
+          const double fv = mimj * (muv[itype] + muv[jtype]) / (rhoi * rho[j]) * dWr;
+          fx += fv * vijx;
+          fy += fv * vijy;
+          fz += fv * vijz;
+        }
+      }
+
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      drhoi += mj * vdotg;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        if (DIM == 3) f[j][2] -= fz;
+        drho[j] += mi * vdotg;
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    if (DIM == 3) f[i][2] += fzi;
+    drho[i] += drhoi;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHQuinticViscous::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
+                                             int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const double *e = eps[list_[k]];
+    for (int c = 0; c < ncomp; c++) buf[m++] = e[c];
+  }
+  return m;
+}
+
+void PairSPHQuinticViscous::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < ncomp; c++) eps[i][c] = buf[m++];
+}
+
+int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < ncomp; c++) buf[m++] = eps[i][c];
+  return m;
+}
+
+void PairSPHQuinticViscous::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    double *e = eps[list_[k]];
+    for (int c = 0; c < ncomp; c++) e[c] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&material_set[i], sizeof(int), 1, fp);
+    if (material_set[i]) {
+      fwrite(&eos[i].rho0, sizeof(double), 1, fp);
+      fwrite(&eos[i].c0, sizeof(double), 1, fp);
+      fwrite(&mu[i], sizeof(double), 1, fp);
+      fwrite(&eos[i].gamma, sizeof(int), 1, fp);
+    }
+  }
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&hcoeff[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairSPHQuinticViscous::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    int flag = 0, gamma = 7;
+    double buf[3] = {0.0, 0.0, 0.0};
+    if (me == 0) utils::sfread(FLERR, &flag, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&flag, 1, MPI_INT, 0, world);
+    if (flag) {
+      if (me == 0) {
+        utils::sfread(FLERR, buf, sizeof(double), 3, fp, nullptr, error);
+        utils::sfread(FLERR, &gamma, sizeof(int), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(buf, 3, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&gamma, 1, MPI_INT, 0, world);
+      set_material(i, buf[0], buf[1], buf[2], gamma);
+    }
+  }
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) utils::sfread(FLERR, &hcoeff[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&hcoeff[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
+{
+  fwrite(&visc_request, sizeof(int), 1, fp);
+  fwrite(&trace_factor, sizeof(double), 1, fp);
+}
+
+void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &visc_request, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &trace_factor, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&visc_request, 1, MPI_INT, 0, world);
+  MPI_Bcast(&trace_factor, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPHQuinticViscous::extract(const char *str, int &dimension)
+{
+  dimension = 2;
+  if (strcmp(str, "h") == 0) return (void *) hcoeff;
+  dimension = 0;
+  if (strcmp(str, "trace") == 0) return (void *) &trace_factor;
+  return nullptr;
+}
+
+// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt order)
+void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
+{
+  if (strcmp(str, "pressure") == 0) {
+    ncol = 0;
+    return (void *) pressure;
+  }
+  if (strcmp(str, "strain_rate") == 0) {
+    ncol = ncomp;
+    return (void *) eps;
+  }
+  return nullptr;
+}
+
+double PairSPHQuinticViscous::memory_usage()
+{
+  return (double) nmax * (2 * ncomp + 1) * sizeof(double);
+}

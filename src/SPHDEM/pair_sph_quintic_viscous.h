@@ -1,0 +1,89 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sph/quintic/viscous,PairSPHQuinticViscous);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPH_QUINTIC_VISCOUS_H
+#define LMP_PAIR_SPH_QUINTIC_VISCOUS_H
+
+#include "pair.h"
+
+#include "physics/sphdem_eos_tait.h"
+#include "physics/sphdem_kernel_quintic.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairSPHQuinticViscous : public Pair {
+ public:
+  enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2 };
+
+  PairSPHQuinticViscous(class LAMMPS *);
+  ~PairSPHQuinticViscous() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // read by fixes and computes of the package
+  int viscosity_mode() const { return visc_mode; }
+  const SPHDEM::TaitEOS &eos_of(int itype) const { return eos[itype]; }
+  double mu_of(int itype) const { return mu[itype]; }
+  double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
+
+ protected:
+  int visc_request;       // viscosity keyword: VISC_FULL or VISC_MORRIS
+  int visc_mode;          // what compute() does: VISC_NONE when every mu is 0
+  double trace_factor;    // the 2/3 of eq. 6
+  int dim;
+
+  // per type (1..ntypes)
+  std::vector<SPHDEM::TaitEOS> eos;
+  std::vector<double> mu;
+  std::vector<int> material_set;
+  // per type pair
+  double **hcoeff;
+  std::vector<SPHDEM::QuinticKernel> kern;    // (ntypes+1)^2, row-major
+
+  // per atom (local + ghost)
+  int nmax;
+  double **eps;        // strain-rate tensor, nmax x ncomp (Voigt)
+  double *sfac;        // sigma/rho^2: ncomp per atom (FULL) or 1 (NONE, MORRIS)
+  double *pressure;    // p, for output
+  int ncomp;
+  int comm_stage;    // which array pack_*_comm moves
+
+  void allocate();
+  void grow_peratom();
+  void set_material(int, double, double, double, int);
+
+  template <int NEWTON_PAIR, int DIM> void strain_rate_pass();
+  template <int DIM> void stress_pass(int);
+  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,75 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   This header is pure physics: no LAMMPS includes.
+------------------------------------------------------------------------- */
+
+#ifndef SPHDEM_PREDCORR_H
+#define SPHDEM_PREDCORR_H
+
+namespace SPHDEM {
+
+/* ----------------------------------------------------------------------
+   Predictor-corrector of KAU13 eq. 9-10 (MODEL.md sec. 1), for y = x, v, rho:
+
+     y_{n+1/2} = y_n + f_pred dt/2,      y_{n+1} = y_n + f(y_{n+1/2}, t_{n+1/2}) dt
+
+   Single-evaluation variant (Monaghan 1989): the predictor rate f_pred of v and rho is the
+   rate of the previous corrector step, f(y_{n-1/2}); the predictor rate of x is v_n. Each step
+   evaluates forces once, at the predicted state. With x_{n+1/2} = x_n + v_n dt/2 the corrected
+   position x_{n+1} = x_n + v_{n+1/2} dt is written as an increment of the predicted one,
+
+     x_{n+1} = x_{n+1/2} + dt (v_{n+1/2} - v_n/2),
+
+   so the integrator never stores x_n (periodic remapping between the stages stays harmless).
+   Units: whatever y is in; dt in s.
+------------------------------------------------------------------------- */
+
+struct PredictorCorrector {
+  // predictor of a rate-driven quantity: store y_n, advance by half a step
+  static inline void predict(double &y, double &yn, double rate_prev, double dt)
+  {
+    yn = y;
+    y += 0.5 * dt * rate_prev;
+  }
+  // predictor of a position: x_{n+1/2} = x_n + v_n dt/2
+  static inline void predict_position(double &x, double vn, double dt) { x += 0.5 * dt * vn; }
+  // corrector of a rate-driven quantity: y_{n+1} = y_n + dt f(y_{n+1/2})
+  static inline void correct(double &y, double yn, double rate, double dt) { y = yn + dt * rate; }
+  // corrector of a position, from the predicted one (see above)
+  static inline void correct_position(double &x, double vhalf, double vn, double dt)
+  {
+    x += dt * (vhalf - 0.5 * vn);
+  }
+};
+
+/* ----------------------------------------------------------------------
+   Explicit time-step limits (MODEL.md sec. 5), each with its safety factor:
+     CFL      dt <= 0.25 h / (c + v_max)
+     viscous  dt <= 0.125 h^2 rho / mu          (rho/mu = 1/nu)
+     force    dt <= 0.25 sqrt(h / |a|_max)
+     DEM      dt <= 0.2 sqrt(m_min / k_max)
+   A limit that does not apply (mu = 0, a = 0, ...) is +infinity, written as a huge number.
+------------------------------------------------------------------------- */
+
+struct TimestepLimits {
+  static constexpr double NONE = 1.0e300;
+  static inline double cfl(double h, double c, double vmax) { return 0.25 * h / (c + vmax); }
+  static inline double viscous(double h, double nu) { return nu > 0.0 ? 0.125 * h * h / nu : NONE; }
+  static double force(double h, double amax);
+  static double dem(double mmin, double kmax);
+};
+
+}    // namespace SPHDEM
+
+#include <cmath>
+
+inline double SPHDEM::TimestepLimits::force(double h, double amax)
+{
+  return amax > 0.0 ? 0.25 * std::sqrt(h / amax) : NONE;
+}
+inline double SPHDEM::TimestepLimits::dem(double mmin, double kmax)
+{
+  return kmax > 0.0 ? 0.2 * std::sqrt(mmin / kmax) : NONE;
+}
+
+#endif

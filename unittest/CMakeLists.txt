@@ -1,0 +1,77 @@
+# SPHDEM tests, run through ctest:
+#   physics/   pure unit tests of the header-only physics (no LAMMPS)
+#   lammps/    LAMMPS-in-the-loop tests: a LAMMPS instance runs a tiny deck, results checked
+#   decks      example decks through build/lmp, on 1 and 2 MPI ranks
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# --- pure physics -----------------------------------------------------------------------------
+foreach(t kernel_quintic sph_operators)
+  add_executable(test_${t} test_${t}.cpp)
+  target_link_libraries(test_${t} PRIVATE sphdem_physics GTest::gtest_main)
+  gtest_discover_tests(test_${t} TEST_PREFIX "physics." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+endforeach()
+
+# --- LAMMPS in the loop -----------------------------------------------------------------------
+set(SPHDEM_TEST_ENV
+  "LAMMPS_PLUGIN_PATH=${SPHDEM_PLUGIN_DIR}"
+  "LD_LIBRARY_PATH=${LAMMPS_BINARY_DIR}"
+  "OMP_NUM_THREADS=1"
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  "OMPI_MCA_rmaps_base_oversubscribe=1")
+
+foreach(t plugin sph_pair)
+  add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
+  target_link_libraries(test_lammps_${t} PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)
+  target_include_directories(test_lammps_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")
+  add_dependencies(test_lammps_${t} sphdemplugin)
+  gtest_discover_tests(test_lammps_${t} TEST_PREFIX "lammps." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "lammps" ENVIRONMENT "${SPHDEM_TEST_ENV}"
+                       DISCOVERY_MODE PRE_TEST)
+endforeach()
+
+# --- example decks through build/lmp on 1 and 2 MPI ranks ------------------------------------
+# sphdem_deck_test(NAME <name> DIR <examples/...> INPUT <in.file> [VARS k v ...] [CHECK <cmd...>])
+function(sphdem_deck_test)
+  cmake_parse_arguments(D "" "NAME;DIR;INPUT" "VARS;CHECK;LABELS" ${ARGN})
+  set(vars)
+  list(LENGTH D_VARS nv)
+  if(nv GREATER 0)
+    math(EXPR last "${nv} - 1")
+    foreach(k RANGE 0 ${last} 2)
+      math(EXPR kv "${k} + 1")
+      list(GET D_VARS ${k} key)
+      list(GET D_VARS ${kv} val)
+      list(APPEND vars -var ${key} ${val})
+    endforeach()
+  endif()
+  foreach(np 1 2)
+    set(work "${CMAKE_BINARY_DIR}/decks/${D_NAME}_np${np}")
+    file(MAKE_DIRECTORY "${work}")
+    if(np EQUAL 1)
+      set(launch "${CMAKE_BINARY_DIR}/lmp")
+    else()
+      set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}
+                 "${CMAKE_BINARY_DIR}/lmp")
+    endif()
+    add_test(NAME deck.${D_NAME}.np${np}
+             COMMAND ${launch} -in "${CMAKE_SOURCE_DIR}/${D_DIR}/${D_INPUT}" -log log.lammps
+                     -var srcdir "${CMAKE_SOURCE_DIR}/${D_DIR}" ${vars}
+             WORKING_DIRECTORY "${work}")
+    set_tests_properties(deck.${D_NAME}.np${np} PROPERTIES
+      ENVIRONMENT "${SPHDEM_TEST_ENV}" LABELS "deck;${D_LABELS}" FIXTURES_SETUP ${D_NAME}_np${np}
+      FAIL_REGULAR_EXPRESSION "ERROR|WARNING")
+    if(D_CHECK)
+      add_test(NAME deck.${D_NAME}.np${np}.check COMMAND ${D_CHECK} WORKING_DIRECTORY "${work}")
+      set_tests_properties(deck.${D_NAME}.np${np}.check PROPERTIES
+        FIXTURES_REQUIRED ${D_NAME}_np${np} LABELS "deck;${D_LABELS}")
+    endif()
+  endforeach()
+endfunction()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/decks.cmake)
+
+# --- LAMMPS's Python module with the SPHDEM styles --------------------------------------------
+add_test(NAME python.module COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py)
+set_tests_properties(python.module PROPERTIES LABELS "python"
+  ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${SPHDEM_PYTHON_DIR}")

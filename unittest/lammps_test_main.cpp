@@ -1,0 +1,12 @@
+// main() for LAMMPS-in-the-loop tests: MPI must be initialised before any LAMMPS instance.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int rc = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return rc;
+}

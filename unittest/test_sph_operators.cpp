@@ -1,0 +1,146 @@
+// Unit tests of the header-only SPH physics (MODEL.md sec. 1) against independent references:
+// the Shepard sum on a lattice, the Tait equation of state, the strain-rate and stress algebra.
+
+#include "physics/sphdem_eos_tait.h"
+#include "physics/sphdem_kernel_quintic.h"
+#include "physics/sphdem_predcorr.h"
+#include "physics/sphdem_sph_stress.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace SPHDEM;
+
+// Shepard sum  sum_j (m_j/rho_j) W_ij = sum_j dA W_ij  on a lattice at h = dx (MODEL.md, issue 3)
+static double shepard_2d(bool triangular, double dx, double h)
+{
+  QuinticKernel k(h, 2);
+  const double dy = triangular ? dx * std::sqrt(3.0) / 2.0 : dx;
+  const double area = dx * dy;
+  double sum = 0.0;
+  for (int iy = -20; iy <= 20; iy++)
+    for (int ix = -20; ix <= 20; ix++) {
+      const double x = ix * dx + ((triangular && (iy & 1)) ? 0.5 * dx : 0.0);
+      const double y = iy * dy;
+      sum += area * k.W(std::sqrt(x * x + y * y));
+    }
+  return sum;
+}
+
+TEST(SPHOperators, ShepardSumIsOneOnLattices)
+{
+  for (double hr : {1.0, 1.2, 1.5}) {
+    EXPECT_NEAR(shepard_2d(false, 1e-3, hr * 1e-3), 1.0, 1e-3) << "square h/dx " << hr;
+    EXPECT_NEAR(shepard_2d(true, 1e-3, hr * 1e-3), 1.0, 1e-3) << "triangular h/dx " << hr;
+  }
+  // 3D simple cubic at h = dx
+  QuinticKernel k(1.0, 3);
+  double sum = 0.0;
+  for (int a = -4; a <= 4; a++)
+    for (int b = -4; b <= 4; b++)
+      for (int c = -4; c <= 4; c++) sum += k.W(std::sqrt(double(a * a + b * b + c * c)));
+  EXPECT_NEAR(sum, 1.0, 1e-3);
+}
+
+TEST(TaitEOS, MatchesClosedForm)
+{
+  // KAU13: gamma 7, B = 1.013e5 Pa, rho0 = 1000 -> c0 = sqrt(7 B / rho0) = 26.63 m/s
+  const double c0 = std::sqrt(7.0 * 1.013e5 / 1000.0);
+  TaitEOS eos(1000.0, c0, 7);
+  EXPECT_NEAR(eos.B, 1.013e5, 1e-9 * 1.013e5);
+  EXPECT_NEAR(c0, 26.6, 0.05);
+  EXPECT_EQ(eos.pressure(1000.0), 0.0);
+  for (double r : {900.0, 990.0, 1001.0, 1100.0}) {
+    const double ref = 1.013e5 * (std::pow(r / 1000.0, 7.0) - 1.0);
+    EXPECT_NEAR(eos.pressure(r), ref, 1e-12 * 1.013e5) << r;
+  }
+  // other integer exponents go through ipow
+  TaitEOS e1(1.0, 1.0, 1), e3(2.0, 3.0, 3);
+  EXPECT_NEAR(e1.pressure(1.5), 1.0 * 1.0 / 1.0 * 0.5, 1e-15);
+  EXPECT_NEAR(e3.pressure(3.0), 2.0 * 9.0 / 3.0 * (std::pow(1.5, 3.0) - 1.0), 1e-12);
+  // dp/drho at rho0 is c0^2
+  const double d = 1e-3;
+  EXPECT_NEAR((eos.pressure(1000.0 + d) - eos.pressure(1000.0 - d)) / (2 * d), c0 * c0,
+              1e-5 * c0 * c0);
+  EXPECT_NEAR(eos.soundspeed_sq(1000.0), c0 * c0, 1e-9);
+}
+
+TEST(SPHStress, StrainRateAlgebraOfALinearField)
+{
+  // With a velocity gradient G (G[a][b] = dv^b/dx^a) the pair terms sum to D = G + G^T when the
+  // lattice moment is the identity; check finish_strain_rate's trace removal in 2D and 3D.
+  const double G[3][3] = {{0.3, -0.7, 0.2}, {1.1, -0.4, 0.5}, {0.05, 0.6, 0.9}};
+  {
+    double d[3] = {2 * G[0][0], 2 * G[1][1], G[0][1] + G[1][0]};
+    finish_strain_rate<2>(d, 2.0 / 3.0);
+    const double div = G[0][0] + G[1][1];
+    EXPECT_NEAR(d[0], 2 * G[0][0] - 2.0 / 3.0 * div, 1e-15);
+    EXPECT_NEAR(d[1], 2 * G[1][1] - 2.0 / 3.0 * div, 1e-15);
+    EXPECT_NEAR(d[2], G[0][1] + G[1][0], 1e-15);
+  }
+  {
+    double d[6] = {2 * G[0][0],       2 * G[1][1],       2 * G[2][2],
+                   G[0][1] + G[1][0], G[0][2] + G[2][0], G[1][2] + G[2][1]};
+    finish_strain_rate<3>(d, 2.0 / 3.0);
+    EXPECT_NEAR(d[0] + d[1] + d[2], 0.0, 1e-15);    // deviatoric in 3D
+  }
+  // the pair outer product: v (x) g + g (x) v
+  const double v[3] = {1.0, 2.0, 3.0}, g[3] = {-0.5, 0.25, 2.0};
+  double p[6] = {0, 0, 0, 0, 0, 0};
+  add_strain_pair<3>(p, 2.0, v, g);
+  EXPECT_DOUBLE_EQ(p[0], 2.0 * 2 * v[0] * g[0]);
+  EXPECT_DOUBLE_EQ(p[3], 2.0 * (v[0] * g[1] + v[1] * g[0]));
+  EXPECT_DOUBLE_EQ(p[5], 2.0 * (v[1] * g[2] + v[2] * g[1]));
+}
+
+TEST(SPHStress, StressOverRhoSquared)
+{
+  const double eps[3] = {0.1, -0.1, 0.4};
+  double S[3];
+  stress_over_rhosq<2>(S, 50.0, 2.0, eps, 10.0);
+  EXPECT_DOUBLE_EQ(S[0], (-50.0 + 0.2) / 100.0);
+  EXPECT_DOUBLE_EQ(S[1], (-50.0 - 0.2) / 100.0);
+  EXPECT_DOUBLE_EQ(S[2], 0.8 / 100.0);
+  double t[3];
+  const double g[3] = {1.0, 2.0, 0.0};
+  sym_dot<2>(t, S, g);
+  EXPECT_DOUBLE_EQ(t[0], S[0] * 1.0 + S[2] * 2.0);
+  EXPECT_DOUBLE_EQ(t[1], S[2] * 1.0 + S[1] * 2.0);
+}
+
+TEST(PredictorCorrector, IsSecondOrderForAHarmonicOscillator)
+{
+  // x'' = -x from x = 1, v = 0; exact x(t) = cos t. Error at t = 1 must fall ~4x per halving.
+  auto run = [](int nsteps) {
+    const double dt = 1.0 / nsteps;
+    double x = 1.0, v = 0.0, vn = 0.0, aprev = -x;
+    for (int n = 0; n < nsteps; n++) {
+      PredictorCorrector::predict_position(x, v, dt);
+      PredictorCorrector::predict(v, vn, aprev, dt);
+      const double a = -x;    // force at the predicted state
+      PredictorCorrector::correct_position(x, v, vn, dt);
+      PredictorCorrector::correct(v, vn, a, dt);
+      aprev = a;
+    }
+    return std::fabs(x - std::cos(1.0));
+  };
+  const double e1 = run(100), e2 = run(200), e3 = run(400);
+  const double order = std::log2(e2 / e3);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.2);
+  EXPECT_LT(e1, 1e-4);
+}
+
+TEST(TimestepLimits, Formulas)
+{
+  // MODEL.md sec. 5: at c0 = 26.6 m/s the CFL step is 9.4e-3 h
+  EXPECT_NEAR(TimestepLimits::cfl(1.0, 26.6, 0.0), 9.4e-3, 1e-4);
+  // viscous limit 0.125 h^2 rho/mu: h = 1 mm, mu = 500 Pa s, rho = 1000 -> 2.5e-7 s
+  EXPECT_NEAR(TimestepLimits::viscous(1e-3, 500.0 / 1000.0), 2.5e-7, 1e-12);
+  EXPECT_NEAR(TimestepLimits::viscous(1e-3, 3000.0 / 1000.0), 4.1667e-8, 1e-11);
+  EXPECT_GE(TimestepLimits::viscous(1e-3, 0.0), TimestepLimits::NONE);
+  EXPECT_NEAR(TimestepLimits::force(1.0, 16.0), 0.0625, 1e-15);
+  EXPECT_NEAR(TimestepLimits::dem(4.0, 1.0), 0.4, 1e-15);
+}
