@@ -81,6 +81,12 @@ endif()
 # --- options of the LAMMPS build, and the cache key ---------------------------------------
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+file(SHA1 "${CMAKE_CURRENT_LIST_DIR}/LammpsLinkLapack.cmake" _hook_sha)
+string(SUBSTRING "${_hook_sha}" 0 12 _hook_sha)
+set(_hook_cached "${SPHDEM_CACHE_DIR}/hooks/LammpsLinkLapack-${_hook_sha}.cmake")
+if(NOT EXISTS "${_hook_cached}")
+  configure_file("${CMAKE_CURRENT_LIST_DIR}/LammpsLinkLapack.cmake" "${_hook_cached}" COPYONLY)
+endif()
 set(_lmp_opts
   -DCMAKE_BUILD_TYPE=Release
   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
@@ -93,15 +99,16 @@ set(_lmp_opts
   -DWITH_JPEG=OFF -DWITH_PNG=OFF -DWITH_FFMPEG=OFF -DWITH_CURL=OFF
   -DPKG_PLUGIN=ON -DPKG_OPENMP=ON -DPKG_SPH=ON -DPKG_RHEO=ON -DPKG_BPM=ON
   # RHEO calls LAPACK but LAMMPS 4 Jul 2026 does not link it into liblammps; this hook,
-  # run after LAMMPS's own CMakeLists, adds the LAPACK libraries LAMMPS found.
-  -DCMAKE_PROJECT_INCLUDE=${CMAKE_CURRENT_LIST_DIR}/LammpsLinkLapack.cmake)
+  # run after LAMMPS's own CMakeLists, adds the LAPACK libraries LAMMPS found. It is copied
+  # into the cache under its content hash, so the key (and the cached build) does not depend
+  # on where this clone lives.
+  -DCMAKE_PROJECT_INCLUDE=${_hook_cached})
 if(SPHDEM_WITH_FFTW)
   list(APPEND _lmp_opts -DPKG_KSPACE=ON -DFFT=FFTW3)
 else()
   list(APPEND _lmp_opts -DPKG_KSPACE=OFF)
 endif()
-file(READ "${CMAKE_CURRENT_LIST_DIR}/LammpsLinkLapack.cmake" _hook_text)
-string(SHA1 _lmp_key "${SPHDEM_LAMMPS_VERSION};${_lmp_src};${CMAKE_CXX_COMPILER_ID};${CMAKE_CXX_COMPILER_VERSION};${MPI_CXX_LIBRARIES};${_lmp_opts};${_hook_text}")
+string(SHA1 _lmp_key "${SPHDEM_LAMMPS_VERSION};${_lmp_src};${CMAKE_CXX_COMPILER_ID};${CMAKE_CXX_COMPILER_VERSION};${MPI_CXX_LIBRARIES};${_lmp_opts}")
 string(SUBSTRING "${_lmp_key}" 0 12 _lmp_key)
 set(_lmp_bin "${SPHDEM_CACHE_DIR}/build/lammps-${SPHDEM_LAMMPS_TAG}-${_lmp_key}")
 

@@ -31,9 +31,16 @@ foreach(t plugin sph_pair)
 endforeach()
 
 # --- example decks through build/lmp on 1 and 2 MPI ranks ------------------------------------
-# sphdem_deck_test(NAME <name> DIR <examples/...> INPUT <in.file> [VARS k v ...] [CHECK <cmd...>])
+# sphdem_deck_test(NAME <name> DIR <examples/...> INPUT <in.file> [VARS k v ...] [NPS 1 2]
+#                  [CHECK <cmd...>] [COMPARE <file>] [LABELS ...])
+# Runs the deck in build/decks/<name>_np<N>/ for each rank count; CHECK runs there after the
+# deck; COMPARE checks that <file> (a sorted text dump) agrees between the rank counts to
+# 1e-10 relative.
 function(sphdem_deck_test)
-  cmake_parse_arguments(D "" "NAME;DIR;INPUT" "VARS;CHECK;LABELS" ${ARGN})
+  cmake_parse_arguments(D "" "NAME;DIR;INPUT;COMPARE" "VARS;NPS;CHECK;LABELS" ${ARGN})
+  if(NOT D_NPS)
+    set(D_NPS 1 2)
+  endif()
   set(vars)
   list(LENGTH D_VARS nv)
   if(nv GREATER 0)
@@ -45,7 +52,8 @@ function(sphdem_deck_test)
       list(APPEND vars -var ${key} ${val})
     endforeach()
   endif()
-  foreach(np 1 2)
+  set(fixtures)
+  foreach(np ${D_NPS})
     set(work "${CMAKE_BINARY_DIR}/decks/${D_NAME}_np${np}")
     file(MAKE_DIRECTORY "${work}")
     if(np EQUAL 1)
@@ -61,12 +69,23 @@ function(sphdem_deck_test)
     set_tests_properties(deck.${D_NAME}.np${np} PROPERTIES
       ENVIRONMENT "${SPHDEM_TEST_ENV}" LABELS "deck;${D_LABELS}" FIXTURES_SETUP ${D_NAME}_np${np}
       FAIL_REGULAR_EXPRESSION "ERROR|WARNING")
+    list(APPEND fixtures ${D_NAME}_np${np})
     if(D_CHECK)
       add_test(NAME deck.${D_NAME}.np${np}.check COMMAND ${D_CHECK} WORKING_DIRECTORY "${work}")
       set_tests_properties(deck.${D_NAME}.np${np}.check PROPERTIES
         FIXTURES_REQUIRED ${D_NAME}_np${np} LABELS "deck;${D_LABELS}")
     endif()
   endforeach()
+  if(D_COMPARE)
+    set(files)
+    foreach(np ${D_NPS})
+      list(APPEND files "${CMAKE_BINARY_DIR}/decks/${D_NAME}_np${np}/${D_COMPARE}")
+    endforeach()
+    add_test(NAME deck.${D_NAME}.ranks_agree
+             COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-10 ${files})
+    set_tests_properties(deck.${D_NAME}.ranks_agree PROPERTIES
+      FIXTURES_REQUIRED "${fixtures}" LABELS "deck;mpi;${D_LABELS}")
+  endif()
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/decks.cmake)

@@ -38,13 +38,9 @@ class Lammps {
   {
     for (const auto &l : lines) cmd(l);
   }
-  double var(const std::string &name) { return lmp->input->variable->compute_equal(name); }
+  double var(const std::string &name) { return lmp->input->variable->compute_equal("v_" + name); }
   // value of an equal-style expression, e.g. "v_x" or "c_ke"
-  double eval(const std::string &expr)
-  {
-    cmd("variable sphdem_tmp equal " + expr);
-    return var("sphdem_tmp");
-  }
+  double eval(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
   LAMMPS_NS::Atom *atom() { return lmp->atom; }
   LAMMPS_NS::LAMMPS *lmp;
 };

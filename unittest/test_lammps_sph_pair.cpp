@@ -1,7 +1,288 @@
-// LAMMPS-in-the-loop tests of pair sph/quintic/viscous (filled in below)
+// LAMMPS-in-the-loop tests of pair sph/quintic/viscous and fix sph/predcorr (issue 3):
+// SPH operators on a lattice against the analytic strain rate, conservation laws, newton
+// on/off invariance, and clear errors for bad input.
+
 #include "lammps_fixture.h"
+
+#include "physics/sphdem_kernel_quintic.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "force.h"
+#include "pair.h"
+
 #include <gtest/gtest.h>
-TEST(SPHPair, Placeholder)
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using SPHDEMTest::error_of;
+using SPHDEMTest::Lammps;
+
+namespace {
+
+// a 2D square lattice of SPH particles, spacing dx = 1 mm, rho0 = 1000, h = hfac dx
+std::vector<std::string> lattice_2d(int n, const std::string &bound, double hfac = 1.0,
+                                    const std::string &pairstyle = "sph/quintic/viscous",
+                                    double mu = 1.0)
 {
-  SUCCEED();
+  const double dx = 1.0e-3;
+  return {"units si",
+          "dimension 2",
+          "atom_style sph",
+          "boundary " + bound,
+          "comm_modify vel yes",
+          "neighbor 3.0e-4 bin",
+          fmt::format("region box block 0 {} 0 {} -5e-4 5e-4", n * dx, n * dx),
+          "create_box 1 box",
+          fmt::format("lattice sq {} origin 0.5 0.5 0", dx),
+          "create_atoms 1 box",
+          fmt::format("mass 1 {}", 1000.0 * dx * dx),
+          "set group all sph/rho 1000.0",
+          "pair_style " + pairstyle,
+          fmt::format("pair_coeff 1 1 1000.0 10.0 {} {}", mu, hfac * dx)};
+}
+
+// lattice moment m0 = sum_j dA (x_j - x_i)_x (grad_i W_ij)_x on the infinite square lattice:
+// the SPH gradient of a linear field is m0 times the exact one (m0 -> 1 in the continuum)
+double lattice_moment(double hfac)
+{
+  SPHDEM::QuinticKernel k(hfac, 2);
+  double m0 = 0.0;
+  for (int a = -10; a <= 10; a++)
+    for (int b = -10; b <= 10; b++) {
+      const double r = std::sqrt(double(a * a + b * b));
+      if (r == 0.0) continue;
+      // x_ji = (a, b), grad_i W = x_ij dW/r = -(a, b) dW/r
+      m0 += -double(a) * double(a) * k.dW_over_r(r);
+    }
+  return m0;
+}
+
+}    // namespace
+
+TEST(SPHPair, LinearVelocityGivesExactStrainRate)
+{
+  const double G[2][2] = {{0.7, -1.3}, {0.4, -0.2}};    // G[a][b] = dv^b/dx^a, 1/s
+  for (double hfac : {1.0, 1.3}) {
+    Lammps L;
+    L.cmds(lattice_2d(24, "f f p", hfac));
+    L.cmd(fmt::format("variable vx atom {}*x+{}*y+0.01", G[0][0], G[1][0]));
+    L.cmd(fmt::format("variable vy atom {}*x+{}*y-0.02", G[0][1], G[1][1]));
+    L.cmd("velocity all set v_vx v_vy 0.0");
+    L.cmd("run 0 post no");
+    int ncol = -1;
+    auto eps = (double **) L.lmp->force->pair->extract_peratom("strain_rate", ncol);
+    ASSERT_NE(eps, nullptr);
+    ASSERT_EQ(ncol, 3);
+
+    const double m0 = lattice_moment(hfac);
+    EXPECT_NEAR(m0, 1.0, 1e-3) << "lattice moment at h/dx " << hfac;
+    const double tf = 2.0 / 3.0, div = G[0][0] + G[1][1];
+    // exact on the lattice (round-off), and within the moment error of the continuum tensor
+    const double ref[3] = {m0 * (2 * G[0][0] - tf * div), m0 * (2 * G[1][1] - tf * div),
+                           m0 * (G[0][1] + G[1][0])};
+    const double cont[3] = {2 * G[0][0] - tf * div, 2 * G[1][1] - tf * div, G[0][1] + G[1][0]};
+    int checked = 0;
+    double **x = L.atom()->x;
+    const double margin = 3.0 * hfac * 1e-3 + 1e-6, hi = 24e-3 - margin;
+    for (int i = 0; i < L.atom()->nlocal; i++) {
+      if (x[i][0] < margin || x[i][0] > hi || x[i][1] < margin || x[i][1] > hi) continue;
+      for (int c = 0; c < 3; c++) {
+        EXPECT_NEAR(eps[i][c], ref[c], 1e-10) << "atom " << i << " comp " << c;
+        EXPECT_NEAR(eps[i][c], cont[c], 2e-3 * 2.0) << "atom " << i << " comp " << c;
+      }
+      checked++;
+    }
+    EXPECT_GT(checked, 100);
+  }
+}
+
+TEST(SPHPair, UniformStateHasNoRatesAndNoForces)
+{
+  Lammps L;
+  L.cmds(lattice_2d(16, "p p p"));
+  L.cmd("velocity all set 0.3 -0.1 0.0");
+  L.cmd("run 0 post no");
+  double **f = L.atom()->f;
+  const double *drho = L.atom()->drho;
+  // scale: one neighbour's pressure force at p = B ~ rho0 c0^2/7 is ~ m^2 B/rho^2 / h
+  const double fscale = 1.0 * 1.0 * (1000.0 * 100.0 / 7.0) / 1e6 / 1e-3;
+  for (int i = 0; i < L.atom()->nlocal; i++) {
+    EXPECT_NEAR(drho[i], 0.0, 1e-10);
+    EXPECT_NEAR(f[i][0], 0.0, 1e-12 * fscale);
+    EXPECT_NEAR(f[i][1], 0.0, 1e-12 * fscale);
+  }
+}
+
+// total momentum of a periodic box with random velocities and density noise
+static void momentum_check(const std::string &visc, const std::string &newton)
+{
+  Lammps L;
+  auto cmds = lattice_2d(16, "p p p", 1.0, "sph/quintic/viscous viscosity " + visc);
+  cmds.insert(cmds.begin() + 2, "newton " + newton);
+  L.cmds(cmds);
+  L.cmd("velocity all create 1.0e20 4928459 dist gaussian mom yes");    // ~ 0.05 m/s
+  L.cmd("variable rnoise atom 1000.0*(1.0+1.0e-3*normal(0.0,1.0,1234))");
+  L.cmd("set group all sph/rho v_rnoise");
+  L.cmd("fix int all sph/predcorr check none");
+  L.cmd("timestep 2.0e-5");
+  L.cmd("variable px equal mass(all)*vcm(all,x)");
+  L.cmd("variable py equal mass(all)*vcm(all,y)");
+  L.cmd("variable vrms equal sqrt(2*ke(all)/mass(all))");
+  L.cmd("run 0 post no");
+  const double p0x = L.var("px"), p0y = L.var("py");
+  const double pscale = L.eval("mass(all)") * L.var("vrms");
+  L.cmd("run 1000 post no");
+  EXPECT_NEAR(L.var("px"), p0x, 1e-12 * pscale) << visc << " newton " << newton;
+  EXPECT_NEAR(L.var("py"), p0y, 1e-12 * pscale) << visc << " newton " << newton;
+  EXPECT_GT(L.var("vrms"), 0.0);
+}
+
+TEST(SPHPair, MomentumConservedFull)
+{
+  momentum_check("full", "on");
+}
+TEST(SPHPair, MomentumConservedFullNewtonOff)
+{
+  momentum_check("full", "off");
+}
+TEST(SPHPair, MomentumConservedMorris)
+{
+  momentum_check("morris", "on");
+}
+
+TEST(SPHPair, MassIsConstantAndRestStaysAtRest)
+{
+  Lammps L;
+  L.cmds(lattice_2d(16, "p p p"));
+  L.cmd("fix int all sph/predcorr");
+  L.cmd("timestep 2.0e-5");
+  const double m0 = L.eval("mass(all)");
+  EXPECT_NEAR(m0, 16 * 16 * 1.0e-3, 1e-15);
+  L.cmd("run 200 post no");
+  EXPECT_EQ(L.eval("mass(all)"), m0);    // exactly constant
+  EXPECT_LT(L.eval("ke(all)"), 1e-30);
+}
+
+// the same deck with newton on and off gives the same trajectory (to round-off)
+TEST(SPHPair, NewtonOnOffAgree)
+{
+  std::vector<double> xs[2];
+  int k = 0;
+  for (const char *newton : {"on", "off"}) {
+    Lammps L;
+    auto cmds = lattice_2d(12, "p p p");
+    cmds.insert(cmds.begin() + 2, std::string("newton ") + newton);
+    L.cmds(cmds);
+    L.cmd("velocity all create 1.0e20 87287 dist gaussian mom yes");
+    L.cmd("fix int all sph/predcorr check none");
+    L.cmd("timestep 2.0e-5");
+    L.cmd("run 100 post no");
+    const auto *tag = L.atom()->tag;
+    xs[k].assign(2 * L.atom()->natoms, 0.0);
+    for (int i = 0; i < L.atom()->nlocal; i++) {
+      xs[k][2 * (tag[i] - 1)] = L.atom()->x[i][0];
+      xs[k][2 * (tag[i] - 1) + 1] = L.atom()->rho[i];
+    }
+    k++;
+  }
+  for (size_t i = 0; i < xs[0].size(); i++)
+    EXPECT_NEAR(xs[0][i], xs[1][i], 1e-10 * std::fabs(xs[0][i]) + 1e-18) << i;
+}
+
+struct BadInput {
+  const char *what;
+  std::vector<std::string> extra;
+  const char *expect;
+};
+
+TEST(SPHPair, BadInputGivesClearErrors)
+{
+  const std::vector<BadInput> cases = {
+      {"h zero", {"pair_coeff 1 1 1000 10 1 0.0"}, "smoothing length h must be > 0"},
+      {"h negative", {"pair_coeff 1 1 1000 10 1 -1e-3"}, "smoothing length h must be > 0"},
+      {"rho0 negative", {"pair_coeff 1 1 -1000 10 1 1e-3"}, "rho0 must be > 0"},
+      {"c0 zero", {"pair_coeff 1 1 1000 0 1 1e-3"}, "c0 must be > 0"},
+      {"mu negative", {"pair_coeff 1 1 1000 10 -1 1e-3"}, "viscosity mu must be >= 0"},
+      {"gamma bad", {"pair_coeff 1 1 1000 10 1 1e-3 gamma 0"}, "gamma must be an integer"},
+      {"gamma keyword", {"pair_coeff 1 1 1000 10 1 1e-3 gama 7"}, "Unknown pair_coeff"},
+      {"arg count", {"pair_coeff 1 1 1000 10"}, "Incorrect args for pair_coeff"},
+      {"non numeric", {"pair_coeff 1 1 1000 abc 1 1e-3"}, "Expected floating point"},
+      {"keyword", {"pair_style sph/quintic/viscous viscosity fast"}, "viscosity form fast"},
+      {"trace", {"pair_style sph/quintic/viscous trace 2"}, "trace must be in [0,1]"},
+      {"unknown kw", {"pair_style sph/quintic/viscous foo"}, "Unknown pair_style"},
+  };
+  for (const auto &c : cases) {
+    auto cmds = lattice_2d(4, "p p p");
+    cmds.pop_back();
+    if (c.extra[0].rfind("pair_style", 0) == 0) cmds.pop_back();
+    for (const auto &e : c.extra) cmds.push_back(e);
+    cmds.push_back("run 0 post no");
+    const std::string err = error_of(cmds);
+    EXPECT_NE(err.find(c.expect), std::string::npos) << c.what << ": got '" << err << "'";
+  }
+
+  // missing ghost velocities
+  {
+    auto cmds = lattice_2d(4, "p p p");
+    cmds.erase(cmds.begin() + 4);    // comm_modify vel yes
+    cmds.push_back("run 0 post no");
+    EXPECT_NE(error_of(cmds).find("comm_modify vel yes"), std::string::npos);
+  }
+  // wrong atom style
+  {
+    auto cmds = lattice_2d(4, "p p p");
+    cmds[2] = "atom_style atomic";
+    cmds[11] = "print skip";
+    cmds.push_back("run 0 post no");
+    EXPECT_NE(error_of(cmds).find("atom_style sph"), std::string::npos);
+  }
+  // a type with no material
+  {
+    auto cmds = lattice_2d(4, "p p p");
+    cmds[7] = "create_box 2 box";
+    cmds[10] = "mass * 1e-3";
+    cmds.push_back("run 0 post no");
+    std::string err = error_of(cmds);
+    EXPECT_NE(err.find("All pair coeffs are not set"), std::string::npos) << err;
+    cmds.insert(cmds.end() - 1, "pair_coeff 2 2 1e-3");    // h only: still no material
+    err = error_of(cmds);
+    EXPECT_NE(err.find("type 2 has no material"), std::string::npos) << err;
+  }
+  // fix without the pair style
+  {
+    auto cmds = lattice_2d(4, "p p p");
+    cmds[12] = "pair_style zero 1e-3";
+    cmds[13] = "pair_coeff * *";
+    cmds.push_back("fix int all sph/predcorr");
+    cmds.push_back("run 0 post no");
+    EXPECT_NE(error_of(cmds).find("needs pair_style sph/quintic/viscous"), std::string::npos);
+  }
+}
+
+TEST(SPHPredCorr, WarnsAboveTheTimestepLimit)
+{
+  // viscous limit 0.125 h^2 rho/mu = 0.125 * 1e-6 * 1000 / 10 = 1.25e-5 s, below the CFL
+  // limit 0.25 h / c0 = 2.5e-5 s
+  for (double dt : {1.0e-5, 1.5e-5}) {
+    Lammps L;
+    L.cmds(lattice_2d(8, "p p p", 1.0, "sph/quintic/viscous", 10.0));
+    L.cmd("fix int all sph/predcorr check error");
+    L.cmd(fmt::format("timestep {}", dt));
+    std::string err;
+    try {
+      L.cmd("run 0 post no");
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      err = e.what();
+    }
+    if (dt < 1.25e-5) {
+      EXPECT_EQ(err, "");
+      EXPECT_NEAR(L.eval("f_int[2]"), 1.25e-5, 1e-15);
+      EXPECT_NEAR(L.eval("f_int[1]"), 2.5e-5, 1e-15);
+    } else {
+      EXPECT_NE(err.find("exceeds the stability limit"), std::string::npos) << err;
+    }
+  }
 }

@@ -69,30 +69,58 @@ TEST(TaitEOS, MatchesClosedForm)
 
 TEST(SPHStress, StrainRateAlgebraOfALinearField)
 {
-  // With a velocity gradient G (G[a][b] = dv^b/dx^a) the pair terms sum to D = G + G^T when the
-  // lattice moment is the identity; check finish_strain_rate's trace removal in 2D and 3D.
+  // velocity gradient G[a][b] = dv^b/dx^a; eps = G + G^T - tf delta tr G
   const double G[3][3] = {{0.3, -0.7, 0.2}, {1.1, -0.4, 0.5}, {0.05, 0.6, 0.9}};
   {
-    double d[3] = {2 * G[0][0], 2 * G[1][1], G[0][1] + G[1][0]};
-    finish_strain_rate<2>(d, 2.0 / 3.0);
+    const double G2[4] = {G[0][0], G[0][1], G[1][0], G[1][1]};
+    double e[3];
+    strain_from_velgrad<2>(e, G2, 2.0 / 3.0);
     const double div = G[0][0] + G[1][1];
-    EXPECT_NEAR(d[0], 2 * G[0][0] - 2.0 / 3.0 * div, 1e-15);
-    EXPECT_NEAR(d[1], 2 * G[1][1] - 2.0 / 3.0 * div, 1e-15);
-    EXPECT_NEAR(d[2], G[0][1] + G[1][0], 1e-15);
+    EXPECT_NEAR(e[0], 2 * G[0][0] - 2.0 / 3.0 * div, 1e-15);
+    EXPECT_NEAR(e[1], 2 * G[1][1] - 2.0 / 3.0 * div, 1e-15);
+    EXPECT_NEAR(e[2], G[0][1] + G[1][0], 1e-15);
   }
   {
-    double d[6] = {2 * G[0][0],       2 * G[1][1],       2 * G[2][2],
-                   G[0][1] + G[1][0], G[0][2] + G[2][0], G[1][2] + G[2][1]};
-    finish_strain_rate<3>(d, 2.0 / 3.0);
-    EXPECT_NEAR(d[0] + d[1] + d[2], 0.0, 1e-15);    // deviatoric in 3D
+    double G3[9], e[6];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) G3[a * 3 + b] = G[a][b];
+    strain_from_velgrad<3>(e, G3, 2.0 / 3.0);
+    EXPECT_NEAR(e[0] + e[1] + e[2], 0.0, 1e-15);    // deviatoric in 3D
+    EXPECT_NEAR(e[3], G[0][1] + G[1][0], 1e-15);
+    EXPECT_NEAR(e[4], G[0][2] + G[2][0], 1e-15);
+    EXPECT_NEAR(e[5], G[1][2] + G[2][1], 1e-15);
   }
-  // the pair outer product: v (x) g + g (x) v
+  // the pair term g (x) v_ji
   const double v[3] = {1.0, 2.0, 3.0}, g[3] = {-0.5, 0.25, 2.0};
-  double p[6] = {0, 0, 0, 0, 0, 0};
-  add_strain_pair<3>(p, 2.0, v, g);
-  EXPECT_DOUBLE_EQ(p[0], 2.0 * 2 * v[0] * g[0]);
-  EXPECT_DOUBLE_EQ(p[3], 2.0 * (v[0] * g[1] + v[1] * g[0]));
-  EXPECT_DOUBLE_EQ(p[5], 2.0 * (v[1] * g[2] + v[2] * g[1]));
+  double p[9] = {0};
+  add_velgrad_pair<3>(p, 2.0, v, g);
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) EXPECT_DOUBLE_EQ(p[a * 3 + b], 2.0 * g[a] * v[b]);
+}
+
+TEST(SPHStress, StabiliserResidualVanishesForLinearFields)
+{
+  // v(x) = v0 + G^T x: the residual v_ij - (G_i + G_j)^T x_ij / 2 is zero
+  const double G[4] = {0.3, -0.7, 1.1, -0.4};
+  const double xi[2] = {0.2, -0.1}, xj[2] = {-0.3, 0.4};
+  auto vel = [&](const double *x, double *v) {
+    v[0] = 5.0 + G[0] * x[0] + G[2] * x[1];
+    v[1] = -1.0 + G[1] * x[0] + G[3] * x[1];
+  };
+  double vi[2], vj[2];
+  vel(xi, vi);
+  vel(xj, vj);
+  const double vij[3] = {vi[0] - vj[0], vi[1] - vj[1], 0.0};
+  const double xij[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
+  double res[3];
+  velgrad_residual<2>(res, vij, G, G, xij);
+  EXPECT_NEAR(res[0], 0.0, 1e-14);    // round-off of O(1) velocities
+  EXPECT_NEAR(res[1], 0.0, 1e-14);
+  // with no gradient information (the Nyquist mode) the residual is the whole v_ij
+  const double Z[4] = {0, 0, 0, 0};
+  velgrad_residual<2>(res, vij, Z, Z, xij);
+  EXPECT_DOUBLE_EQ(res[0], vij[0]);
+  EXPECT_DOUBLE_EQ(res[1], vij[1]);
 }
 
 TEST(SPHStress, StressOverRhoSquared)

@@ -4,8 +4,8 @@
     check_profile.py profile.dat --L 1e-3 --nu 1e-6 --F 2e-4 [--dt DT] [--tol 0.05] [--png out.png]
 
 profile.dat is the output of 'fix ave/chunk ... cy vx' (bins across the channel). The relative
-L2 error  sqrt(sum (v - v_exact)^2 / sum v_exact^2)  is printed for every output time; the last
-one must be below --tol. The series (Morris, Fox & Zhu 1997; MODEL.md sec. 5):
+L2 error  sqrt(sum (v - v_exact)^2 / sum v_exact^2)  is printed for every output time; the
+largest over all times t > 0 (start-up included) must be below --tol. The series (Morris, Fox & Zhu 1997; MODEL.md sec. 5):
 
   v(y,t) = F/(2 nu) y (L - y)
            - sum_n 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t / L^2)
@@ -90,9 +90,13 @@ def main():
         fig.savefig(a.png, dpi=110)
         print('wrote', a.png)
     if a.tol is not None:
-        t, err = errs[-1]
+        later = [(e, t) for t, e in errs if t > 0.0]    # at t = 0 both are zero
+        if not later:
+            sys.exit('no output at t > 0')
+        err, t = max(later)
         ok = err <= a.tol
-        print(f'{"PASS" if ok else "FAIL"}: error {err:.5f} at t = {t:.6g} s, tolerance {a.tol}')
+        print(f'{"PASS" if ok else "FAIL"}: largest error {err:.5f} (at t = {t:.6g} s) over '
+              f'{len(later)} outputs, tolerance {a.tol}')
         sys.exit(0 if ok else 1)
 
 

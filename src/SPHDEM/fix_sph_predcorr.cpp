@@ -63,7 +63,8 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  time_integrate = 1;
+  // with move no only the density is integrated: positions and velocities stay with other fixes
+  time_integrate = move_flag;
   restart_global = 1;
   restart_peratom = 1;
   vector_flag = 1;

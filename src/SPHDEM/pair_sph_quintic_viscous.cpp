@@ -14,10 +14,12 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include "physics/sphdem_boundary_adami.h"
 #include "physics/sphdem_sph_stress.h"
 
 #include <cmath>
@@ -28,16 +30,18 @@ using SPHDEM::QuinticKernel;
 using SPHDEM::SymTensor;
 
 namespace {
-enum { COMM_EPS = 0 };
+enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
-    hcoeff(nullptr), nmax(0), eps(nullptr), sfac(nullptr), pressure(nullptr), ncomp(6),
-    comm_stage(COMM_EPS)
+    bnd_mode(BND_PAPER), bnd_groupbit(0), hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr),
+    sfac(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6), ngrad(9),
+    stab_beta(0.0), comm_stage(COMM_EPS)
 {
+  gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -51,8 +55,11 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
 PairSPHQuinticViscous::~PairSPHQuinticViscous()
 {
   memory->destroy(eps);
+  memory->destroy(gradv);
   memory->destroy(sfac);
   memory->destroy(pressure);
+  memory->destroy(veff);
+  memory->destroy(bsum);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -82,12 +89,17 @@ void PairSPHQuinticViscous::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
+                                  [boundary paper|adami group-ID] [gravity gx gy gz]
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::settings(int narg, char **arg)
 {
   visc_request = VISC_FULL;
   trace_factor = 2.0 / 3.0;
+  bnd_mode = BND_PAPER;
+  bnd_group.clear();
+  stab_beta = STAB_DEFAULT;
+  gvec[0] = gvec[1] = gvec[2] = 0.0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "viscosity") == 0) {
@@ -110,6 +122,38 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         error->all(FLERR, iarg + 1, "Pair_style sph/quintic/viscous trace must be in [0,1], got {}",
                    trace_factor);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "boundary") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous boundary", error);
+      if (strcmp(arg[iarg + 1], "paper") == 0) {
+        bnd_mode = BND_PAPER;
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "adami") == 0) {
+        if (iarg + 3 > narg)
+          utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous boundary adami group-ID",
+                                  error);
+        bnd_mode = BND_ADAMI;
+        bnd_group = arg[iarg + 2];
+        iarg += 3;
+      } else {
+        error->all(
+            FLERR, iarg + 1,
+            "Unknown pair_style sph/quintic/viscous boundary treatment {}: use paper or adami",
+            arg[iarg + 1]);
+      }
+    } else if (strcmp(arg[iarg], "stabilize") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous stabilize", error);
+      stab_beta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (stab_beta < 0.0)
+        error->all(FLERR, iarg + 1, "Pair_style sph/quintic/viscous stabilize must be >= 0, got {}",
+                   stab_beta);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "gravity") == 0) {
+      if (iarg + 4 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous gravity", error);
+      for (int d = 0; d < 3; d++) gvec[d] = utils::numeric(FLERR, arg[iarg + 1 + d], false, lmp);
+      iarg += 4;
     } else {
       error->all(FLERR, iarg, "Unknown pair_style sph/quintic/viscous keyword {}", arg[iarg]);
     }
@@ -204,9 +248,21 @@ void PairSPHQuinticViscous::init_style()
   for (int i = 1; i <= atom->ntypes; i++)
     if (material_set[i]) mumax = MAX(mumax, mu[i]);
   visc_mode = (mumax > 0.0) ? visc_request : VISC_NONE;
+  if (visc_mode == VISC_FULL && stab_beta > 0.0) visc_mode = VISC_FULL_STAB;
   ncomp = (dim == 2) ? SymTensor<2>::N : SymTensor<3>::N;
-  comm_forward = (visc_mode == VISC_FULL) ? ncomp : 0;
-  comm_reverse = (visc_mode == VISC_FULL) ? ncomp : 0;
+  ngrad = dim * dim;
+  const bool full = (visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB);
+  comm_forward = full ? ngrad : 0;
+  comm_reverse = full ? ngrad : 0;
+  if (bnd_mode == BND_ADAMI) {
+    const int igroup = group->find(bnd_group);
+    if (igroup < 0)
+      error->all(FLERR, "Pair sph/quintic/viscous boundary adami: group {} does not exist",
+                 bnd_group);
+    bnd_groupbit = group->bitmask[igroup];
+    comm_forward = MAX(comm_forward, 4);
+    comm_reverse = MAX(comm_reverse, SPHDEM::AdamiBoundary::NSUM);
+  }
 
   neighbor->add_request(this);
 }
@@ -215,24 +271,13 @@ void PairSPHQuinticViscous::init_style()
 
 double PairSPHQuinticViscous::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    if (!material_set[i] || !material_set[j])
+  for (int t : {i, j})
+    if (!material_set[t])
       error->all(FLERR, Error::NOLASTLINE,
-                 "Pair sph/quintic/viscous: no coefficients for type pair {} {}; give the "
-                 "material of both types ('pair_coeff I I rho0 c0 mu h') or 'pair_coeff {} {} h'",
-                 i, j, i, j);
-    hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
-  }
-  if ((i != j) && (!material_set[i] || !material_set[j]))
-    error->all(
-        FLERR, Error::NOLASTLINE,
-        "Pair sph/quintic/viscous: type {} has no material; give 'pair_coeff {} {} rho0 c0 mu h'",
-        material_set[i] ? j : i, material_set[i] ? j : i, material_set[i] ? j : i);
-  if (i == j && !material_set[i])
-    error->all(
-        FLERR, Error::NOLASTLINE,
-        "Pair sph/quintic/viscous: type {} has no material; give 'pair_coeff {} {} rho0 c0 mu h'",
-        i, i, i);
+                 "Pair sph/quintic/viscous: type {} has no material; give "
+                 "'pair_coeff {} {} rho0 c0 mu h'",
+                 t, t, t);
+  if (setflag[i][j] == 0) hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
 
   hcoeff[j][i] = hcoeff[i][j];
   const int n = atom->ntypes + 1;
@@ -248,9 +293,17 @@ void PairSPHQuinticViscous::grow_peratom()
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
   memory->destroy(eps);
+  memory->destroy(gradv);
   memory->destroy(sfac);
   memory->destroy(pressure);
+  memory->destroy(veff);
+  memory->destroy(bsum);
   memory->create(eps, nmax, ncomp, "pair:eps");
+  memory->create(gradv, nmax, ngrad, "pair:gradv");
+  if (bnd_mode == BND_ADAMI) {
+    memory->create(veff, nmax, 3, "pair:veff");
+    memory->create(bsum, nmax, SPHDEM::AdamiBoundary::NSUM, "pair:bsum");
+  }
   memory->create(sfac, (bigint) nmax * ncomp, "pair:sfac");
   memory->create(pressure, nmax, "pair:pressure");
 }
@@ -263,17 +316,28 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   grow_peratom();
   const int newton = force->newton_pair;
 
-  if (visc_mode == VISC_FULL) {
+  // velocities the sums see: the atoms' own, or with extrapolated wall velocities
+  const double *const *vel = atom->v;
+  if (bnd_mode == BND_ADAMI) {
+    pressure_pass();
+    if (newton)
+      boundary_pass<1>();
+    else
+      boundary_pass<0>();
+    vel = veff;
+  }
+
+  if (visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB) {
     if (dim == 2) {
       if (newton)
-        strain_rate_pass<1, 2>();
+        strain_rate_pass<1, 2>(vel);
       else
-        strain_rate_pass<0, 2>();
+        strain_rate_pass<0, 2>(vel);
     } else {
       if (newton)
-        strain_rate_pass<1, 3>();
+        strain_rate_pass<1, 3>(vel);
       else
-        strain_rate_pass<0, 3>();
+        strain_rate_pass<0, 3>(vel);
     }
   }
   if (dim == 2)
@@ -281,21 +345,23 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   else
     stress_pass<3>(visc_mode);
 
-#define SPHDEM_EVAL(V, D) \
-  if (evflag) {           \
-    if (newton)           \
-      eval<1, 1, V, D>(); \
-    else                  \
-      eval<1, 0, V, D>(); \
-  } else {                \
-    if (newton)           \
-      eval<0, 1, V, D>(); \
-    else                  \
-      eval<0, 0, V, D>(); \
+#define SPHDEM_EVAL(V, D)    \
+  if (evflag) {              \
+    if (newton)              \
+      eval<1, 1, V, D>(vel); \
+    else                     \
+      eval<1, 0, V, D>(vel); \
+  } else {                   \
+    if (newton)              \
+      eval<0, 1, V, D>(vel); \
+    else                     \
+      eval<0, 0, V, D>(vel); \
   }
 
   if (dim == 2) {
-    if (visc_mode == VISC_FULL) {
+    if (visc_mode == VISC_FULL_STAB) {
+      SPHDEM_EVAL(VISC_FULL_STAB, 2)
+    } else if (visc_mode == VISC_FULL) {
       SPHDEM_EVAL(VISC_FULL, 2)
     } else if (visc_mode == VISC_MORRIS) {
       SPHDEM_EVAL(VISC_MORRIS, 2)
@@ -303,7 +369,9 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
       SPHDEM_EVAL(VISC_NONE, 2)
     }
   } else {
-    if (visc_mode == VISC_FULL) {
+    if (visc_mode == VISC_FULL_STAB) {
+      SPHDEM_EVAL(VISC_FULL_STAB, 3)
+    } else if (visc_mode == VISC_FULL) {
       SPHDEM_EVAL(VISC_FULL, 3)
     } else if (visc_mode == VISC_MORRIS) {
       SPHDEM_EVAL(VISC_MORRIS, 3)
@@ -317,14 +385,95 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   pass 1 (full viscosity only): strain-rate tensor of every local atom, then its ghosts
+   pressure of local and ghost atoms from their densities
 ------------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int DIM> void PairSPHQuinticViscous::strain_rate_pass()
+void PairSPHQuinticViscous::pressure_pass()
 {
-  constexpr int NC = SymTensor<DIM>::N;
+  const double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) pressure[i] = eos[type[i]].pressure(rho[i]);
+}
+
+/* ----------------------------------------------------------------------
+   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every boundary particle,
+   then its extrapolated velocity (veff) and density (atom->rho), sent to the ghosts
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR> void PairSPHQuinticViscous::boundary_pass()
+{
+  constexpr int NS = SPHDEM::AdamiBoundary::NSUM;
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
+  double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + (NEWTON_PAIR ? atom->nghost : 0);
+  const int ntp1 = atom->ntypes + 1;
+  const QuinticKernel *const K = kern.data();
+  const int bbit = bnd_groupbit;
+
+  if (nall > 0) memset(bsum[0], 0, sizeof(double) * (size_t) nall * NS);
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const bool ib = (mask[i] & bbit) != 0;
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const QuinticKernel *const Ki = K + (size_t) type[i] * ntp1;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool jb = (mask[j] & bbit) != 0;
+      if (ib == jb) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const QuinticKernel &k = Ki[type[j]];
+      if (rsq >= k.cutsq) continue;
+      const double W = k.W(sqrt(rsq));
+      const double gdr = gvec[0] * delx + gvec[1] * dely + gvec[2] * delz;    // g . (x_i - x_j)
+      if (ib)
+        SPHDEM::AdamiBoundary::add_fluid(bsum[i], W, v[j], pressure[j], rho[j], gdr);
+      else if (NEWTON_PAIR || j < nlocal)
+        SPHDEM::AdamiBoundary::add_fluid(bsum[j], W, v[i], pressure[i], rho[i], -gdr);
+    }
+  }
+
+  comm_stage = COMM_BSUM;
+  if (NEWTON_PAIR) comm->reverse_comm(this);
+
+  for (int i = 0; i < nlocal; i++) {
+    if (mask[i] & bbit) {
+      double rhow;
+      SPHDEM::AdamiBoundary::finish(bsum[i], v[i], eos[type[i]], veff[i], rhow);
+      rho[i] = rhow;
+    } else {
+      veff[i][0] = v[i][0];
+      veff[i][1] = v[i][1];
+      veff[i][2] = v[i][2];
+    }
+  }
+  comm_stage = COMM_VEFF;
+  comm->forward_comm(this);
+}
+
+/* ----------------------------------------------------------------------
+   pass 1 (full viscosity only): SPH velocity gradient of every local atom, then its ghosts
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR, int DIM>
+void PairSPHQuinticViscous::strain_rate_pass(const double *const *const v)
+{
+  constexpr int NG = DIM * DIM;
+  const double *const *const x = atom->x;
   const double *const rho = atom->rho;
   const double *const rmass = atom->rmass;
   const double *const mass = atom->mass;
@@ -333,9 +482,9 @@ template <int NEWTON_PAIR, int DIM> void PairSPHQuinticViscous::strain_rate_pass
   const int nall = nlocal + (NEWTON_PAIR ? atom->nghost : 0);
   const int ntp1 = atom->ntypes + 1;
   const QuinticKernel *const K = kern.data();
-  double *const e = eps[0];
+  double *const G = gradv[0];
 
-  memset(e, 0, sizeof(double) * (size_t) nall * NC);
+  memset(G, 0, sizeof(double) * (size_t) nall * NG);
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
@@ -349,7 +498,7 @@ template <int NEWTON_PAIR, int DIM> void PairSPHQuinticViscous::strain_rate_pass
     const double vi[3] = {v[i][0], v[i][1], v[i][2]};
     const double voli = (rmass ? rmass[i] : mass[itype]) / rho[i];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
-    double ei[NC] = {0.0};
+    double Gi[NG] = {0.0};
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
 
@@ -365,23 +514,17 @@ template <int NEWTON_PAIR, int DIM> void PairSPHQuinticViscous::strain_rate_pass
       const double dWr = k.dW_over_r(sqrt(rsq));
       const double g[3] = {delx * dWr, dely * dWr, delz * dWr};
       const double vji[3] = {v[j][0] - vi[0], v[j][1] - vi[1], (DIM == 3) ? v[j][2] - vi[2] : 0.0};
-      double pair[NC] = {0.0};
-      SPHDEM::add_strain_pair<DIM>(pair, 1.0, vji, g);
       const double volj = (rmass ? rmass[j] : mass[jtype]) / rho[j];
-      for (int c = 0; c < NC; c++) ei[c] += volj * pair[c];
-      if (NEWTON_PAIR || j < nlocal) {
-        double *ej = e + (size_t) j * NC;
-        for (int c = 0; c < NC; c++) ej[c] += voli * pair[c];
-      }
+      SPHDEM::add_velgrad_pair<DIM>(Gi, volj, vji, g);
+      if (NEWTON_PAIR || j < nlocal)
+        SPHDEM::add_velgrad_pair<DIM>(G + (size_t) j * NG, voli, vji, g);
     }
-    double *eo = e + (size_t) i * NC;
-    for (int c = 0; c < NC; c++) eo[c] += ei[c];
+    double *Go = G + (size_t) i * NG;
+    for (int c = 0; c < NG; c++) Go[c] += Gi[c];
   }
 
   comm_stage = COMM_EPS;
   if (NEWTON_PAIR) comm->reverse_comm(this);
-  for (int i = 0; i < nlocal; i++)
-    SPHDEM::finish_strain_rate<DIM>(e + (size_t) i * NC, trace_factor);
   comm->forward_comm(this);
 }
 
@@ -399,7 +542,8 @@ template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
     const int itype = type[i];
     const double p = eos[itype].pressure(rho[i]);
     pressure[i] = p;
-    if (mode == VISC_FULL) {
+    if (mode == VISC_FULL || mode == VISC_FULL_STAB) {
+      SPHDEM::strain_from_velgrad<DIM>(eps[i], gradv[i], trace_factor);
       SPHDEM::stress_over_rhosq<DIM>(sfac + (size_t) i * NC, p, mu[itype], eps[i], rho[i]);
     } else {
       sfac[i] = -p / (rho[i] * rho[i]);
@@ -411,12 +555,15 @@ template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
    pass 2: momentum (eq. 5) and continuity (eq. 7)
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void PairSPHQuinticViscous::eval()
+template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
+void PairSPHQuinticViscous::eval(const double *const *const v)
 {
-  constexpr int NC = (VISC == VISC_FULL) ? SymTensor<DIM>::N : 1;
+  constexpr bool FULL = (VISC == VISC_FULL) || (VISC == VISC_FULL_STAB);
+  constexpr int NC = FULL ? SymTensor<DIM>::N : 1;
+  constexpr int NG = DIM * DIM;
   const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
   double *const *const f = atom->f;
+  const double beta = stab_beta;
   const double *const rho = atom->rho;
   double *const drho = atom->drho;
   const double *const rmass = atom->rmass;
@@ -465,7 +612,7 @@ template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void PairSPHQuinticVis
 
       double fx, fy, fz;
       const double *const Sj = S + (size_t) j * NC;
-      if (VISC == VISC_FULL) {
+      if (FULL) {
         double Ssum[NC], t[3];
         for (int c = 0; c < NC; c++) Ssum[c] = Si[c] + Sj[c];
         const double g[3] = {gx, gy, gz};
@@ -473,6 +620,15 @@ template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void PairSPHQuinticVis
         fx = mimj * t[0];
         fy = mimj * t[1];
         fz = (DIM == 3) ? mimj * t[2] : 0.0;
+        if (VISC == VISC_FULL_STAB) {
+          const double vij[3] = {vijx, vijy, vijz}, xij[3] = {delx, dely, delz};
+          double res[3];
+          SPHDEM::velgrad_residual<DIM>(res, vij, gradv[i], gradv[j], xij);
+          const double fv = beta * mimj * (muv[itype] + muv[jtype]) / (rhoi * rho[j]) * dWr;
+          fx += fv * res[0];
+          fy += fv * res[1];
+          if (DIM == 3) fz += fv * res[2];
+        }
       } else {
         const double fp = mimj * (Si[0] + Sj[0]);
         fx = fp * gx;
@@ -511,9 +667,20 @@ int PairSPHQuinticViscous::pack_forward_comm(int n, int *list_, double *buf, int
                                              int * /*pbc*/)
 {
   int m = 0;
+  if (comm_stage == COMM_VEFF) {
+    const double *const rho = atom->rho;
+    for (int k = 0; k < n; k++) {
+      const int j = list_[k];
+      buf[m++] = veff[j][0];
+      buf[m++] = veff[j][1];
+      buf[m++] = veff[j][2];
+      buf[m++] = rho[j];
+    }
+    return m;
+  }
   for (int k = 0; k < n; k++) {
-    const double *e = eps[list_[k]];
-    for (int c = 0; c < ncomp; c++) buf[m++] = e[c];
+    const double *e = gradv[list_[k]];
+    for (int c = 0; c < ngrad; c++) buf[m++] = e[c];
   }
   return m;
 }
@@ -521,24 +688,38 @@ int PairSPHQuinticViscous::pack_forward_comm(int n, int *list_, double *buf, int
 void PairSPHQuinticViscous::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_VEFF) {
+    double *const rho = atom->rho;
+    for (int i = first; i < first + n; i++) {
+      veff[i][0] = buf[m++];
+      veff[i][1] = buf[m++];
+      veff[i][2] = buf[m++];
+      rho[i] = buf[m++];
+    }
+    return;
+  }
   for (int i = first; i < first + n; i++)
-    for (int c = 0; c < ncomp; c++) eps[i][c] = buf[m++];
+    for (int c = 0; c < ngrad; c++) gradv[i][c] = buf[m++];
 }
 
 int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
+  const int nc = (comm_stage == COMM_BSUM) ? SPHDEM::AdamiBoundary::NSUM : ngrad;
   for (int i = first; i < first + n; i++)
-    for (int c = 0; c < ncomp; c++) buf[m++] = eps[i][c];
+    for (int c = 0; c < nc; c++) buf[m++] = a[i][c];
   return m;
 }
 
 void PairSPHQuinticViscous::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
+  double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
+  const int nc = (comm_stage == COMM_BSUM) ? SPHDEM::AdamiBoundary::NSUM : ngrad;
   for (int k = 0; k < n; k++) {
-    double *e = eps[list_[k]];
-    for (int c = 0; c < ncomp; c++) e[c] += buf[m++];
+    double *e = a[list_[k]];
+    for (int c = 0; c < nc; c++) e[c] += buf[m++];
   }
 }
 
@@ -598,6 +779,12 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
 {
   fwrite(&visc_request, sizeof(int), 1, fp);
   fwrite(&trace_factor, sizeof(double), 1, fp);
+  fwrite(&bnd_mode, sizeof(int), 1, fp);
+  fwrite(gvec, sizeof(double), 3, fp);
+  fwrite(&stab_beta, sizeof(double), 1, fp);
+  int n = (int) bnd_group.size() + 1;
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(bnd_group.c_str(), sizeof(char), n, fp);
 }
 
 void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
@@ -605,9 +792,23 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &visc_request, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &trace_factor, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &bnd_mode, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, gvec, sizeof(double), 3, fp, nullptr, error);
+    utils::sfread(FLERR, &stab_beta, sizeof(double), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&stab_beta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&visc_request, 1, MPI_INT, 0, world);
   MPI_Bcast(&trace_factor, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&bnd_mode, 1, MPI_INT, 0, world);
+  MPI_Bcast(gvec, 3, MPI_DOUBLE, 0, world);
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  std::vector<char> name(n > 0 ? n : 1, '\0');
+  if (comm->me == 0 && n > 0)
+    utils::sfread(FLERR, name.data(), sizeof(char), n, fp, nullptr, error);
+  MPI_Bcast(name.data(), n, MPI_CHAR, 0, world);
+  bnd_group = name.data();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -629,6 +830,7 @@ void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
     return (void *) pressure;
   }
   if (strcmp(str, "strain_rate") == 0) {
+    if (visc_mode != VISC_FULL && visc_mode != VISC_FULL_STAB) return nullptr;
     ncol = ncomp;
     return (void *) eps;
   }
@@ -637,5 +839,8 @@ void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 
 double PairSPHQuinticViscous::memory_usage()
 {
-  return (double) nmax * (2 * ncomp + 1) * sizeof(double);
+  double bytes = (double) nmax * (2 * ncomp + ngrad + 1) * sizeof(double);
+  if (bnd_mode == BND_ADAMI)
+    bytes += (double) nmax * (3 + SPHDEM::AdamiBoundary::NSUM) * sizeof(double);
+  return bytes;
 }

@@ -17,13 +17,16 @@ PairStyle(sph/quintic/viscous,PairSPHQuinticViscous);
 #include "physics/sphdem_eos_tait.h"
 #include "physics/sphdem_kernel_quintic.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
 class PairSPHQuinticViscous : public Pair {
  public:
-  enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2 };
+  enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2, VISC_FULL_STAB = 3 };
+  static constexpr double STAB_DEFAULT = 1.0;
+  enum { BND_PAPER = 0, BND_ADAMI = 1 };
 
   PairSPHQuinticViscous(class LAMMPS *);
   ~PairSPHQuinticViscous() override;
@@ -57,6 +60,10 @@ class PairSPHQuinticViscous : public Pair {
   int visc_mode;          // what compute() does: VISC_NONE when every mu is 0
   double trace_factor;    // the 2/3 of eq. 6
   int dim;
+  int bnd_mode;             // BND_PAPER: boundary particles are plain SPH particles
+  std::string bnd_group;    // BND_ADAMI: the group of extrapolated boundary particles
+  int bnd_groupbit;
+  double gvec[3];    // body acceleration for the boundary pressure (BND_ADAMI)
 
   // per type (1..ntypes)
   std::vector<SPHDEM::TaitEOS> eos;
@@ -69,18 +76,24 @@ class PairSPHQuinticViscous : public Pair {
   // per atom (local + ghost)
   int nmax;
   double **eps;        // strain-rate tensor, nmax x ncomp (Voigt)
+  double **gradv;      // SPH velocity gradient G^ab = dv^b/dx^a, nmax x ngrad
   double *sfac;        // sigma/rho^2: ncomp per atom (FULL) or 1 (NONE, MORRIS)
   double *pressure;    // p, for output
-  int ncomp;
-  int comm_stage;    // which array pack_*_comm moves
+  double **veff;       // velocity seen by the SPH sums (BND_ADAMI: extrapolated on walls)
+  double **bsum;       // Shepard sums of boundary particles (BND_ADAMI)
+  int ncomp, ngrad;
+  double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
+  int comm_stage;      // which array pack_*_comm moves
 
   void allocate();
   void grow_peratom();
   void set_material(int, double, double, double, int);
 
-  template <int NEWTON_PAIR, int DIM> void strain_rate_pass();
+  void pressure_pass();
+  template <int NEWTON_PAIR> void boundary_pass();
+  template <int NEWTON_PAIR, int DIM> void strain_rate_pass(const double *const *);
   template <int DIM> void stress_pass(int);
-  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void eval();
+  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void eval(const double *const *);
 };
 
 }    // namespace LAMMPS_NS

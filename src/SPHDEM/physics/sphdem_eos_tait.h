@@ -6,6 +6,8 @@
 #ifndef SPHDEM_EOS_TAIT_H
 #define SPHDEM_EOS_TAIT_H
 
+#include <cmath>
+
 namespace SPHDEM {
 
 /* ----------------------------------------------------------------------
@@ -54,6 +56,14 @@ struct TaitEOS {
       return B * (x2 * x2 * x2 * x - 1.0);
     }
     return B * (ipow(x, gamma) - 1.0);
+  }
+
+  // inverse: rho = rho0 (1 + p/B)^(1/gamma), for boundary particles that carry a pressure;
+  // a tension beyond -B (no physical density) is clamped to rho0 * 1e-3
+  inline double density(double p) const
+  {
+    const double base = 1.0 + p / B;
+    return base > 1.0e-21 ? rho0 * std::pow(base, 1.0 / gamma) : rho0 * 1.0e-3;
   }
 
   // local sound speed c = sqrt(dp/drho) squared: c0^2 (rho/rho0)^(gamma-1)

@@ -15,13 +15,11 @@ namespace SPHDEM {
 
    Strain rate (eq. 6, with v_ji = v_j - v_i; the paper prints v_i - v_i and drops 1/rho_j):
 
-     eps_i^ab = D_i^ab - tf delta^ab (1/2) D_i^cc,
-     D_i^ab   = sum_j V_j (v_ji^b d_a W_ij + v_ji^a d_b W_ij)
+     eps_i^ab = sum_j V_j (v_ji^b d_a W_ij + v_ji^a d_b W_ij)
+                - tf delta^ab sum_j V_j v_ji . grad_i W_ij
 
    For a linear velocity field eps = dv^b/dx^a + dv^a/dx^b - tf (div v) delta^ab: twice the
    deviatoric strain rate for tf = 2/3 (3D and plane strain), or tf = 2/d. Units 1/s.
-   The pair term v_ji (x) grad_i W_ij is the same for i and for j (both signs flip), so one
-   symmetric outer product serves both, weighted by V_j for i and by V_i for j.
 
    Stress (eq. 5): sigma^ab = -p delta^ab + mu eps^ab (Pa). The momentum equation
 
@@ -44,31 +42,60 @@ template <int DIM> struct SymTensor {
   static constexpr int N = DIM == 2 ? 3 : 6;
 };
 
-// accumulate the pair term P = v_ji (x) g + g (x) v_ji (g = grad_i W_ij) into out, weighted by w
+/* The pass-1 accumulator is the SPH velocity gradient G^ab = sum_j V_j d_a W_ij v_ji^b
+   (row-major, DIM x DIM), so that eps = G + G^T - tf delta tr G, and the stabiliser below can
+   use the whole gradient. The pair term g (x) v_ji is the same for i and for j. */
+
 template <int DIM>
-inline void add_strain_pair(double *out, double w, const double *vji, const double *g)
+inline void add_velgrad_pair(double *G, double w, const double *vji, const double *g)
 {
-  out[0] += w * 2.0 * vji[0] * g[0];
-  out[1] += w * 2.0 * vji[1] * g[1];
+  for (int a = 0; a < DIM; a++)
+    for (int b = 0; b < DIM; b++) G[a * DIM + b] += w * g[a] * vji[b];
+}
+
+// eps (Voigt) = G + G^T - tf delta tr G; in 2D plane strain tr G = G_xx + G_yy (v_z = 0)
+template <int DIM> inline void strain_from_velgrad(double *eps, const double *G, double tf)
+{
   if (DIM == 2) {
-    out[2] += w * (vji[0] * g[1] + vji[1] * g[0]);
+    const double iso = tf * (G[0] + G[3]);
+    eps[0] = 2.0 * G[0] - iso;
+    eps[1] = 2.0 * G[3] - iso;
+    eps[2] = G[1] + G[2];
   } else {
-    out[2] += w * 2.0 * vji[2] * g[2];
-    out[3] += w * (vji[0] * g[1] + vji[1] * g[0]);
-    out[4] += w * (vji[0] * g[2] + vji[2] * g[0]);
-    out[5] += w * (vji[1] * g[2] + vji[2] * g[1]);
+    const double iso = tf * (G[0] + G[4] + G[8]);
+    eps[0] = 2.0 * G[0] - iso;
+    eps[1] = 2.0 * G[4] - iso;
+    eps[2] = 2.0 * G[8] - iso;
+    eps[3] = G[1] + G[3];
+    eps[4] = G[2] + G[6];
+    eps[5] = G[5] + G[7];
   }
 }
 
-// turn the accumulated D into eps = D - tf delta (tr D)/2, in place.
-// In 2D plane strain tr D = D_xx + D_yy (v_z = 0).
-template <int DIM> inline void finish_strain_rate(double *d, double tf)
+/* ----------------------------------------------------------------------
+   Stabiliser of the full-tensor form (an SPHDEM choice, MODEL.md sec. 1: the two-pass operator
+   has no response at the particle-scale (Nyquist) mode, which wall forcing excites). A
+   Morris-type pairwise term acts on the part of v_ij that the gradients do not explain:
+
+     dv_i/dt |stab = beta sum_j m_j (mu_i + mu_j)/(rho_i rho_j) (1/r dW/dr) r_ij,
+     r_ij = v_ij - (G_i + G_j)^T x_ij / 2
+
+   r_ij vanishes for a linear velocity field (the term adds no viscosity to smooth flow at
+   leading order; it is O(h^2) there) and is the whole v_ij for the Nyquist mode, whose
+   gradient estimate is zero. It is antisymmetric in i, j: momentum is conserved pairwise.
+   This is the velocity analogue of the gradient-corrected diffusion of delta-SPH.
+------------------------------------------------------------------------- */
+
+template <int DIM>
+inline void velgrad_residual(double *res, const double *vij, const double *Gi, const double *Gj,
+                             const double *xij)
 {
-  const double tr = DIM == 2 ? d[0] + d[1] : d[0] + d[1] + d[2];
-  const double iso = 0.5 * tf * tr;
-  d[0] -= iso;
-  d[1] -= iso;
-  if (DIM == 3) d[2] -= iso;
+  for (int b = 0; b < DIM; b++) {
+    double lin = 0.0;
+    for (int a = 0; a < DIM; a++) lin += (Gi[a * DIM + b] + Gj[a * DIM + b]) * xij[a];
+    res[b] = vij[b] - 0.5 * lin;
+  }
+  if (DIM == 2) res[2] = 0.0;
 }
 
 // S = sigma / rho^2 = (-p delta + mu eps) / rho^2
