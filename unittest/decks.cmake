@@ -46,3 +46,15 @@ foreach(flow poiseuille couette)
   set_tests_properties(deck.${flow}_paper.order PROPERTIES LABELS "deck;sph"
     FIXTURES_REQUIRED "${flow}_paper_N20_np1;${flow}_paper_N40_np1")
 endforeach()
+
+# Hydrostatic column: interior -dp/dy, wall pressure and extrapolated bottom pressure each
+# within 2% of rho0 g (H), with extrapolated walls. (The paper's walls with repulsion hold the
+# column too, but their near-wall motion is chaotic: 1 and 2 ranks differ by 3% in the
+# time-averaged pressures; see the issue notes.)
+foreach(bnd adami)
+  sphdem_deck_test(NAME hydrostatic_${bnd} DIR examples/hydrostatic INPUT in.hydrostatic
+    VARS N 20 bnd ${bnd} COMPARE pressure.dump
+    CHECK ${SPHDEM_PYTHON} ${_ex}/hydrostatic/check_hydrostatic.py pressure.dump pwall.dat
+          --H 1e-3 --N 20 --tol 0.02
+    LABELS sph)
+endforeach()

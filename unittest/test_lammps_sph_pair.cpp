@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -284,5 +286,84 @@ TEST(SPHPredCorr, WarnsAboveTheTimestepLimit)
     } else {
       EXPECT_NE(err.find("exceeds the stability limit"), std::string::npos) << err;
     }
+  }
+}
+
+// a run split by write_restart/read_restart continues as the unbroken run (issue 3, item 8)
+TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
+{
+  const std::string file = "sphdem_test_restart.bin";
+  auto setup = [](Lammps &L) {
+    L.cmds(lattice_2d(12, "p p p"));
+    L.cmd("velocity all create 1.0e20 87287 dist gaussian mom yes");
+    L.cmd("fix int all sph/predcorr check none");
+    L.cmd("timestep 2.0e-5");
+  };
+  auto state = [](Lammps &L) {
+    std::vector<double> s(5 * L.atom()->natoms, 0.0);
+    for (int i = 0; i < L.atom()->nlocal; i++) {
+      const int t = L.atom()->tag[i] - 1;
+      s[5 * t] = L.atom()->x[i][0];
+      s[5 * t + 1] = L.atom()->x[i][1];
+      s[5 * t + 2] = L.atom()->v[i][0];
+      s[5 * t + 3] = L.atom()->v[i][1];
+      s[5 * t + 4] = L.atom()->rho[i];
+    }
+    return s;
+  };
+  std::vector<double> whole, split;
+  {
+    Lammps L;
+    setup(L);
+    L.cmd("run 100 post no");
+    whole = state(L);
+  }
+  {
+    Lammps L;
+    setup(L);
+    L.cmd("run 50 post no");
+    L.cmd("write_restart " + file);
+  }
+  {
+    Lammps L;
+    L.cmd("read_restart " + file);
+    L.cmd("comm_modify vel yes");
+    L.cmd("neighbor 3.0e-4 bin");
+    L.cmd("fix int all sph/predcorr check none");
+    L.cmd("run 50 post no");
+    split = state(L);
+  }
+  std::remove(file.c_str());
+  ASSERT_EQ(whole.size(), split.size());
+  double worst = 0.0;
+  for (size_t k = 0; k < whole.size(); k++) {
+    const double scale = (k % 5 < 2) ? 1e-3 : ((k % 5 == 4) ? 1000.0 : 0.05);
+    worst = std::max(worst, std::fabs(whole[k] - split[k]) / scale);
+  }
+  EXPECT_LT(worst, 1e-12) << "largest scaled difference " << worst;
+}
+
+// the optional boundary repulsion against its formula: at rho = rho0 (p = 0), mu = 0 and
+// rest, the only force between a fluid and a boundary particle is m_f D [(r0/r)^12 - (r0/r)^4]/r
+TEST(SPHPair, BoundaryRepulsionForce)
+{
+  const double D = 4.0, r0 = 1.0e-3, m = 1.0e-3;
+  for (double r : {0.6e-3, 0.9e-3, 0.99e-3, 1.01e-3}) {
+    Lammps L;
+    L.cmds({"units si", "dimension 2", "atom_style sph", "boundary f f p", "comm_modify vel yes",
+            "region box block -5e-3 5e-3 -5e-3 5e-3 -5e-4 5e-4", "create_box 2 box",
+            "create_atoms 1 single 0 0 0 units box",
+            fmt::format("create_atoms 2 single {} 0 0 units box", r), fmt::format("mass * {}", m),
+            "set group all sph/rho 1000.0", "group wall type 2",
+            fmt::format("pair_style sph/quintic/viscous repulsion wall {} {}", D, r0),
+            "pair_coeff * * 1000.0 10.0 0.0 1.0e-3", "run 0 post no"});
+    const double q = r0 / r;
+    const double expect = r < r0 ? m * D * (std::pow(q, 12) - std::pow(q, 4)) / r : 0.0;
+    double **f = L.atom()->f;
+    const int ifl = (L.atom()->type[0] == 1) ? 0 : 1;
+    // the fluid particle at the origin is pushed to -x, the wall particle to +x
+    EXPECT_NEAR(-f[ifl][0], expect, 1e-12 * std::fabs(expect) + 1e-300) << "r " << r;
+    EXPECT_NEAR(f[1 - ifl][0], expect, 1e-12 * std::fabs(expect) + 1e-300) << "r " << r;
+    EXPECT_EQ(f[ifl][1], 0.0);
   }
 }

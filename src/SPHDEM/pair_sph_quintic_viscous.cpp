@@ -37,9 +37,9 @@ enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
 
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
-    bnd_mode(BND_PAPER), bnd_groupbit(0), hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr),
-    sfac(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6), ngrad(9),
-    stab_beta(0.0), comm_stage(COMM_EPS)
+    bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), hcoeff(nullptr), nmax(0), eps(nullptr),
+    gradv(nullptr), sfac(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6),
+    ngrad(9), stab_beta(0.0), comm_stage(COMM_EPS)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -99,6 +99,8 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   bnd_mode = BND_PAPER;
   bnd_group.clear();
   stab_beta = STAB_DEFAULT;
+  rep_group.clear();
+  repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   int iarg = 0;
   while (iarg < narg) {
@@ -149,6 +151,21 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         error->all(FLERR, iarg + 1, "Pair_style sph/quintic/viscous stabilize must be >= 0, got {}",
                    stab_beta);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "repulsion") == 0) {
+      if (iarg + 4 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous repulsion group-ID D r0",
+                                error);
+      rep_group = arg[iarg + 1];
+      const double D = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      const double r0 = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (!(D > 0.0))
+        error->all(FLERR, iarg + 2,
+                   "Pair_style sph/quintic/viscous repulsion D must be > 0, got {}", D);
+      if (!(r0 > 0.0))
+        error->all(FLERR, iarg + 3,
+                   "Pair_style sph/quintic/viscous repulsion r0 must be > 0, got {}", r0);
+      repulsion.set(D, r0);
+      iarg += 4;
     } else if (strcmp(arg[iarg], "gravity") == 0) {
       if (iarg + 4 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous gravity", error);
@@ -262,6 +279,20 @@ void PairSPHQuinticViscous::init_style()
     bnd_groupbit = group->bitmask[igroup];
     comm_forward = MAX(comm_forward, 4);
     comm_reverse = MAX(comm_reverse, SPHDEM::AdamiBoundary::NSUM);
+  }
+  rep_groupbit = 0;
+  if (!rep_group.empty()) {
+    const int igroup = group->find(rep_group);
+    if (igroup < 0)
+      error->all(FLERR, "Pair sph/quintic/viscous repulsion: group {} does not exist", rep_group);
+    rep_groupbit = group->bitmask[igroup];
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j] && repulsion.r0 > 3.0 * hcoeff[i][j])
+          error->all(FLERR,
+                     "Pair sph/quintic/viscous repulsion r0 {} exceeds the pair cutoff 3h = {} of "
+                     "types {} {}",
+                     repulsion.r0, 3.0 * hcoeff[i][j], i, j);
   }
 
   neighbor->add_request(this);
@@ -381,7 +412,73 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   }
 #undef SPHDEM_EVAL
 
+  if (rep_groupbit) {
+    if (evflag) {
+      if (newton)
+        repulsion_pass<1, 1>();
+      else
+        repulsion_pass<1, 0>();
+    } else {
+      if (newton)
+        repulsion_pass<0, 1>();
+      else
+        repulsion_pass<0, 0>();
+    }
+  }
+
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   optional pass (repulsion keyword only): boundary repulsion on approaching fluid particles
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pass()
+{
+  const double *const *const x = atom->x;
+  double *const *const f = atom->f;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int bbit = rep_groupbit;
+  const double r0sq = repulsion.r0sq;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const bool ib = (mask[i] & bbit) != 0;
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool jb = (mask[j] & bbit) != 0;
+      if (ib == jb) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= r0sq) continue;
+      // the acceleration acts on the fluid member of the pair, with its mass
+      const int fl = ib ? j : i;
+      const double mf = rmass ? rmass[fl] : mass[type[fl]];
+      const double fpair = mf * repulsion.coef(rsq);    // F_i = fpair * (x_i - x_j)
+      f[i][0] += delx * fpair;
+      f[i][1] += dely * fpair;
+      f[i][2] += delz * fpair;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= delx * fpair;
+        f[j][1] -= dely * fpair;
+        f[j][2] -= delz * fpair;
+      }
+      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, delx, dely, delz);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -560,7 +657,6 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
 {
   constexpr bool FULL = (VISC == VISC_FULL) || (VISC == VISC_FULL_STAB);
   constexpr int NC = FULL ? SymTensor<DIM>::N : 1;
-  constexpr int NG = DIM * DIM;
   const double *const *const x = atom->x;
   double *const *const f = atom->f;
   const double beta = stab_beta;
@@ -777,38 +873,50 @@ void PairSPHQuinticViscous::read_restart(FILE *fp)
 
 void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
 {
-  fwrite(&visc_request, sizeof(int), 1, fp);
-  fwrite(&trace_factor, sizeof(double), 1, fp);
-  fwrite(&bnd_mode, sizeof(int), 1, fp);
-  fwrite(gvec, sizeof(double), 3, fp);
-  fwrite(&stab_beta, sizeof(double), 1, fp);
-  int n = (int) bnd_group.size() + 1;
-  fwrite(&n, sizeof(int), 1, fp);
-  fwrite(bnd_group.c_str(), sizeof(char), n, fp);
+  auto write_string = [fp](const std::string &str) {
+    const int n = (int) str.size() + 1;
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(str.c_str(), sizeof(char), n, fp);
+  };
+  const int ivals[2] = {visc_request, bnd_mode};
+  const double dvals[7] = {trace_factor, gvec[0],     gvec[1],     gvec[2],
+                           stab_beta,    repulsion.D, repulsion.r0};
+  fwrite(ivals, sizeof(int), 2, fp);
+  fwrite(dvals, sizeof(double), 7, fp);
+  write_string(bnd_group);
+  write_string(rep_group);
 }
 
 void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &visc_request, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &trace_factor, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &bnd_mode, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, gvec, sizeof(double), 3, fp, nullptr, error);
-    utils::sfread(FLERR, &stab_beta, sizeof(double), 1, fp, nullptr, error);
+  const int me = comm->me;
+  auto read_string = [&]() {
+    int n = 0;
+    if (me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&n, 1, MPI_INT, 0, world);
+    std::vector<char> buf(n > 0 ? n : 1, '\0');
+    if (me == 0 && n > 0) utils::sfread(FLERR, buf.data(), sizeof(char), n, fp, nullptr, error);
+    if (n > 0) MPI_Bcast(buf.data(), n, MPI_CHAR, 0, world);
+    return std::string(buf.data());
+  };
+  int ivals[2] = {0, 0};
+  double dvals[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (me == 0) {
+    utils::sfread(FLERR, ivals, sizeof(int), 2, fp, nullptr, error);
+    utils::sfread(FLERR, dvals, sizeof(double), 7, fp, nullptr, error);
   }
-  MPI_Bcast(&stab_beta, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&visc_request, 1, MPI_INT, 0, world);
-  MPI_Bcast(&trace_factor, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&bnd_mode, 1, MPI_INT, 0, world);
-  MPI_Bcast(gvec, 3, MPI_DOUBLE, 0, world);
-  int n = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
-  std::vector<char> name(n > 0 ? n : 1, '\0');
-  if (comm->me == 0 && n > 0)
-    utils::sfread(FLERR, name.data(), sizeof(char), n, fp, nullptr, error);
-  MPI_Bcast(name.data(), n, MPI_CHAR, 0, world);
-  bnd_group = name.data();
+  MPI_Bcast(ivals, 2, MPI_INT, 0, world);
+  MPI_Bcast(dvals, 7, MPI_DOUBLE, 0, world);
+  visc_request = ivals[0];
+  bnd_mode = ivals[1];
+  trace_factor = dvals[0];
+  gvec[0] = dvals[1];
+  gvec[1] = dvals[2];
+  gvec[2] = dvals[3];
+  stab_beta = dvals[4];
+  repulsion.set(dvals[5], dvals[6]);
+  bnd_group = read_string();
+  rep_group = read_string();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,6 +14,7 @@ PairStyle(sph/quintic/viscous,PairSPHQuinticViscous);
 
 #include "pair.h"
 
+#include "physics/sphdem_boundary_repulsion.h"
 #include "physics/sphdem_eos_tait.h"
 #include "physics/sphdem_kernel_quintic.h"
 
@@ -63,7 +64,10 @@ class PairSPHQuinticViscous : public Pair {
   int bnd_mode;             // BND_PAPER: boundary particles are plain SPH particles
   std::string bnd_group;    // BND_ADAMI: the group of extrapolated boundary particles
   int bnd_groupbit;
-  double gvec[3];    // body acceleration for the boundary pressure (BND_ADAMI)
+  double gvec[3];           // body acceleration for the boundary pressure (BND_ADAMI)
+  std::string rep_group;    // repulsion keyword: boundary group, D, r0
+  int rep_groupbit;
+  SPHDEM::BoundaryRepulsion repulsion;
 
   // per type (1..ntypes)
   std::vector<SPHDEM::TaitEOS> eos;
@@ -90,6 +94,7 @@ class PairSPHQuinticViscous : public Pair {
   void set_material(int, double, double, double, int);
 
   void pressure_pass();
+  template <int EVFLAG, int NEWTON_PAIR> void repulsion_pass();
   template <int NEWTON_PAIR> void boundary_pass();
   template <int NEWTON_PAIR, int DIM> void strain_rate_pass(const double *const *);
   template <int DIM> void stress_pass(int);
