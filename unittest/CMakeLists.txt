@@ -94,3 +94,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/decks.cmake)
 add_test(NAME python.module COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py)
 set_tests_properties(python.module PROPERTIES LABELS "python"
   ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${SPHDEM_PYTHON_DIR}")
+add_test(NAME python.predcorr_order COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_predcorr_order.py)
+set_tests_properties(python.predcorr_order PROPERTIES LABELS "python;sph"
+  ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${SPHDEM_PYTHON_DIR}")
