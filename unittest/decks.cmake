@@ -58,3 +58,10 @@ foreach(bnd adami)
           --H 1e-3 --N 20 --tol 0.02
     LABELS sph)
 endforeach()
+
+# fix sph/predcorr beside fix nve in one run: the Couette lid integrated by fix nve
+sphdem_deck_test(NAME couette_lid_nve DIR examples/couette INPUT in.couette
+  VARS N 20 lid nve NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow couette
+        --dt 2.5e-4 --V0 2.5e-5 --tol 0.01
+  LABELS sph)
