@@ -2,7 +2,10 @@
 # directory in LAMMPS_PLUGIN_PATH.
 set(SPHDEM_STYLE_SOURCES
   pair_sph_quintic_viscous.cpp
-  fix_sph_predcorr.cpp)
+  fix_sph_predcorr.cpp
+  pair_dem_latticebond.cpp
+  fix_dem_bondstore.cpp
+  fix_wall_dem.cpp)
 
 add_library(sphdemplugin MODULE sphdem_plugin.cpp ${SPHDEM_STYLE_SOURCES})
 target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"

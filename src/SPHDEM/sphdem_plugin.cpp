@@ -7,7 +7,10 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_dem_bondstore.h"
 #include "fix_sph_predcorr.h"
+#include "fix_wall_dem.h"
+#include "pair_dem_latticebond.h"
 #include "pair_sph_quintic_viscous.h"
 
 using namespace LAMMPS_NS;
@@ -20,6 +23,18 @@ Pair *sph_quintic_viscous_creator(LAMMPS *lmp)
 Fix *sph_predcorr_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSPHPredCorr(lmp, argc, argv);
+}
+Pair *dem_latticebond_creator(LAMMPS *lmp)
+{
+  return new PairDEMLatticeBond(lmp);
+}
+Fix *wall_dem_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallDEM(lmp, argc, argv);
+}
+Fix *dem_bondstore_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixDEMBondStore(lmp, argc, argv);
 }
 }    // namespace
 
@@ -41,5 +56,23 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/predcorr";
   plugin.info = "SPHDEM predictor-corrector for SPH x, v, rho (KAU13 eq. 9-10)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &sph_predcorr_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "pair";
+  plugin.name = "dem/latticebond";
+  plugin.info = "SPHDEM bonded DEM, lattice solid model (KAU13 eq. 11-13)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &dem_latticebond_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/dem";
+  plugin.info = "SPHDEM planar elastic walls, displacement or force controlled (KAU13 eq. 18)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_dem_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "DEM/BONDSTORE";
+  plugin.info = "SPHDEM internal: per-atom bond lists of pair dem/latticebond";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &dem_bondstore_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -1,0 +1,579 @@
+/* ----------------------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+
+   pair_style dem/latticebond: bonded DEM of the lattice solid model (KAU13 eq. 11-13).
+   The force laws are in physics/sphdem_dem_bond.h. Bonds live in per-atom partner lists
+   (internal fix DEM/BONDSTORE). Each bond's break is decided once per step, by the owner of
+   its lower-ID atom, before any force is computed, and every rank learns it in the same step.
+------------------------------------------------------------------------- */
+
+#include "pair_dem_latticebond.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dem_bondstore.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "physics/sphdem_dem_bond.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using SPHDEM::DEMBondLaw;
+
+static const char STORE_ID[] = "SPHDEM_DEM_BONDS";
+
+/* ---------------------------------------------------------------------- */
+
+PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
+    Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16),
+    fplog(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr), dampstyle(nullptr),
+    bondable(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  finitecutflag = 1;
+  nextra = 2;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = 0.0;
+}
+
+PairDEMLatticeBond::~PairDEMLatticeBond()
+{
+  delete[] pvector;
+  memory->destroy(nbond_d);
+  if (fplog) fclose(fplog);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kstiff);
+    memory->destroy(epsb);
+    memory->destroy(dampc);
+    memory->destroy(dampstyle);
+    memory->destroy(bondable);
+  }
+}
+
+void PairDEMLatticeBond::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(kstiff, n, n, "pair:k");
+  memory->create(epsb, n, n, "pair:eps_b");
+  memory->create(dampc, n, n, "pair:damp");
+  memory->create(dampstyle, n, n, "pair:dampstyle");
+  memory->create(bondable, n, n, "pair:bondable");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      kstiff[i][j] = epsb[i][j] = dampc[i][j] = 0.0;
+      dampstyle[i][j] = DAMP_NONE;
+      bondable[i][j] = 1;
+    }
+  maxrad.assign(n, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style dem/latticebond [r0 sum|initial] [tolerance t] [bonds yes|no]
+                              [damp_bonds yes|no] [maxbond N] [breaklog file]
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_style dem/latticebond ") + arg[iarg], error);
+    if (strcmp(arg[iarg], "r0") == 0) {
+      if (strcmp(arg[iarg + 1], "sum") == 0)
+        r0_mode = R0_SUM;
+      else if (strcmp(arg[iarg + 1], "initial") == 0)
+        r0_mode = R0_INITIAL;
+      else
+        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond r0 must be sum or initial, got {}",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "tolerance") == 0) {
+      tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tol < 0.0)
+        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond tolerance must be >= 0, got {}", tol);
+    } else if (strcmp(arg[iarg], "bonds") == 0) {
+      create_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "damp_bonds") == 0) {
+      damp_bonds = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "maxbond") == 0) {
+      maxbond = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (maxbond < 1 || maxbond > 64)
+        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond maxbond must be in 1..64, got {}", maxbond);
+    } else if (strcmp(arg[iarg], "breaklog") == 0) {
+      breaklog = arg[iarg + 1];
+    } else {
+      error->all(FLERR, iarg, "Unknown pair_style dem/latticebond keyword {}", arg[iarg]);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J k eps_b [damp A | zeta z] [bond yes|no]
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::coeff(int narg, char **arg)
+{
+  if (narg < 4)
+    error->all(FLERR, "Incorrect args for pair_coeff dem/latticebond: expected 'I J k eps_b "
+                      "[damp A | zeta z] [bond yes|no]'");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double k = utils::numeric(FLERR, arg[2], false, lmp);
+  const double e = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(k > 0.0)) error->all(FLERR, 2, "Pair_coeff dem/latticebond: stiffness k must be > 0, got {}", k);
+  if (!(e > 0.0)) error->all(FLERR, 3, "Pair_coeff dem/latticebond: breaking strain eps_b must be > 0, got {}", e);
+  int dstyle = DAMP_NONE, bond = 1;
+  double dval = 0.0;
+  int iarg = 4;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_coeff dem/latticebond ") + arg[iarg], error);
+    if (strcmp(arg[iarg], "damp") == 0 || strcmp(arg[iarg], "zeta") == 0) {
+      dstyle = (arg[iarg][0] == 'd') ? DAMP_ESYS : DAMP_RATIO;
+      dval = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dval < 0.0) error->all(FLERR, iarg + 1, "Pair_coeff dem/latticebond: {} must be >= 0, got {}", arg[iarg], dval);
+      if (dval == 0.0) dstyle = DAMP_NONE;
+    } else if (strcmp(arg[iarg], "bond") == 0) {
+      bond = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else {
+      error->all(FLERR, iarg, "Unknown pair_coeff dem/latticebond keyword {}", arg[iarg]);
+    }
+    iarg += 2;
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kstiff[i][j] = k;
+      epsb[i][j] = e;
+      dampstyle[i][j] = dstyle;
+      dampc[i][j] = dval;
+      bondable[i][j] = bond;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (no I <= J pair)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Pair dem/latticebond needs per-atom radius and mass: use atom_style sphere "
+                      "or atom_style hybrid sphere sph");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair dem/latticebond needs an atom map: add 'atom_modify map array' before "
+                      "the simulation box is defined");
+  bool damping = damp_bonds;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && dampstyle[i][j] != DAMP_NONE) damping = true;
+  if (damping && !comm->ghost_velocity)
+    error->all(FLERR, "Pair dem/latticebond with damping needs ghost-atom velocities: add "
+                      "'comm_modify vel yes'");
+
+  // the bond lists: created once, found again after a restart or a new pair_style
+  auto fixes = modify->get_fix_by_style("^DEM/BONDSTORE$");
+  if (fixes.empty()) {
+    store = dynamic_cast<FixDEMBondStore *>(
+        modify->add_fix(fmt::format("{} all DEM/BONDSTORE {}", STORE_ID, maxbond)));
+  } else {
+    store = dynamic_cast<FixDEMBondStore *>(fixes[0]);
+    if (store->maxbond != maxbond)
+      error->all(FLERR, "Pair dem/latticebond maxbond {} differs from the existing bond lists' {}",
+                 maxbond, store->maxbond);
+  }
+
+  // largest radius per type, for the cutoffs
+  const int n = atom->ntypes + 1;
+  std::vector<double> onerad(n, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  maxrad.assign(n, 0.0);
+  MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
+
+  neighbor->add_request(this, NeighConst::REQ_SIZE);
+  if (create_flag && !store->created)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
+        ->set_id(1);
+
+  if (!breaklog.empty() && comm->me == 0 && !fplog) {
+    fplog = fopen(breaklog.c_str(), "w");
+    if (!fplog) error->one(FLERR, "Pair dem/latticebond cannot open breaklog file {}", breaklog);
+    fputs("# bond breaks of pair dem/latticebond: step time id_low id_high x y z "
+          "(x y z: bond midpoint)\n", fplog);
+  }
+}
+
+void PairDEMLatticeBond::init_list(int id, NeighList *ptr)
+{
+  if (id == 0) list = ptr;
+  else if (id == 1) listfull = ptr;
+}
+
+double PairDEMLatticeBond::init_one(int i, int j)
+{
+  if (!setflag[i][j])
+    error->all(FLERR, Error::NOLASTLINE, "Pair dem/latticebond: no coefficients for type pair {} {}; give 'pair_coeff {} {} k eps_b'", i, j, i, j);
+  kstiff[j][i] = kstiff[i][j];
+  epsb[j][i] = epsb[i][j];
+  dampc[j][i] = dampc[i][j];
+  dampstyle[j][i] = dampstyle[i][j];
+  bondable[j][i] = bondable[i][j];
+  // ghosts must hold every bonded partner: the longest unbroken bond is (1 + eps_b) r0
+  return (maxrad[i] + maxrad[j]) * (1.0 + MAX(epsb[i][j], tol));
+}
+
+/* ----------------------------------------------------------------------
+   form bonds once, at the first setup, between bondable pairs with a small gap
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::setup()
+{
+  if (create_flag && !store->created) create_bonds();
+}
+
+void PairDEMLatticeBond::create_bonds()
+{
+  if (!listfull) error->all(FLERR, "Pair dem/latticebond: no neighbor list for bond creation");
+  neighbor->build_one(listfull);
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  int overflow = 0;
+  for (int ii = 0; ii < listfull->inum; ii++) {
+    const int i = listfull->ilist[ii];
+    const int *jlist = listfull->firstneigh[i];
+    for (int jj = 0; jj < listfull->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!bondable[type[i]][type[j]] || !setflag[MIN(type[i], type[j])][MAX(type[i], type[j])]) continue;
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double radsum = radius[i] + radius[j];
+      if (r - radsum > tol * 0.5 * radsum) continue;
+      if (!store->add(i, tag[j], r0_mode == R0_SUM ? radsum : r)) overflow = 1;
+    }
+  }
+  int any = 0;
+  MPI_Allreduce(&overflow, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) error->all(FLERR, "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond", maxbond);
+  store->created = 1;
+  bigint ends = 0, local = 0;
+  for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
+  MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (ends % 2) error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", ends / 2,
+                   atom->natoms ? (double) ends / atom->natoms : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   decide breaks: the owner of the lower-ID atom of each bond decides, before any force;
+   all ranks learn every break of this step (breaks are rare, so one allgather is cheap)
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::break_bonds()
+{
+  double **x = atom->x;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<double> rec;    // tag_lo tag_hi x y z
+  for (int i = 0; i < nlocal; i++) {
+    int b = 0;
+    while (b < store->nbond[i]) {
+      const tagint t = store->partner[i][b];
+      if (t < tag[i]) {
+        b++;
+        continue;
+      }
+      int j = atom->map(t);
+      if (j < 0) error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
+      j = domain->closest_image(i, j);
+      const double delx = x[j][0] - x[i][0], dely = x[j][1] - x[i][1], delz = x[j][2] - x[i][2];
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      if (DEMBondLaw::broken(r, store->r0[i][b], epsb[type[i]][type[j]])) {
+        rec.insert(rec.end(), {(double) tag[i], (double) t, x[i][0] + 0.5 * delx,
+                               x[i][1] + 0.5 * dely, x[i][2] + 0.5 * delz});
+        store->remove(i, t);
+      } else {
+        b++;
+      }
+    }
+  }
+  int nmine = (int) rec.size(), ntotal = 0;
+  MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
+  if (ntotal == 0) return;
+
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(ntotal);
+  MPI_Allgatherv(rec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
+  const int nrec = ntotal / 5;
+  for (int r = 0; r < nrec; r++) {
+    const tagint ti = (tagint) all[5 * r], tj = (tagint) all[5 * r + 1];
+    const int jl = atom->map(tj);
+    if (jl >= 0 && jl < nlocal) store->remove(jl, ti);
+  }
+  store->nbroken += nrec;
+  if (fplog) {
+    std::vector<int> order(nrec);
+    for (int r = 0; r < nrec; r++) order[r] = r;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return all[5 * a] < all[5 * b] || (all[5 * a] == all[5 * b] && all[5 * a + 1] < all[5 * b + 1]);
+    });
+    for (int r : order)
+      fmt::print(fplog, "{} {:.10g} {} {} {:.10g} {:.10g} {:.10g}\n", update->ntimestep,
+                 update->atime + (update->ntimestep - update->atimestep) * update->dt,
+                 (tagint) all[5 * r], (tagint) all[5 * r + 1], all[5 * r + 2], all[5 * r + 3],
+                 all[5 * r + 4]);
+    fflush(fplog);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(nbond_d);
+    memory->create(nbond_d, nmax, "pair:nbond");
+  }
+  break_bonds();
+  if (evflag) {
+    if (force->newton_pair) eval<1, 1>(); else eval<1, 0>();
+  } else {
+    if (force->newton_pair) eval<0, 1>(); else eval<0, 0>();
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+
+  double ends = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    nbond_d[i] = store->nbond[i];
+    ends += store->nbond[i];
+  }
+  pvector[0] = 0.5 * ends;    // summed over ranks by compute pair
+  pvector[1] = (comm->me == 0) ? (double) store->nbroken : 0.0;
+}
+
+template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int *nb = store->nbond;
+  tagint **partner = store->partner;
+  double **r0 = store->r0;
+
+  // bonds: every bond is visited from both of its atoms, each taking its own force
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    for (int b = 0; b < nb[i]; b++) {
+      int j = atom->map(partner[i][b]);
+      if (j < 0) error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", partner[i][b], tag[i]);
+      j = domain->closest_image(i, j);
+      const int jtype = type[j];
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double radsum = radius[i] + radius[j];
+      const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radius[i], radius[j]);
+      const double fpair = DEMBondLaw::bond_fpair(kij, r, r0[i][b]);
+      double fx = fpair * delx, fy = fpair * dely, fz = fpair * delz;
+      if (damp_bonds && dampstyle[itype][jtype] != DAMP_NONE) {
+        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
+        if (dampstyle[itype][jtype] == DAMP_ESYS) {
+          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
+          fx -= c * vx;
+          fy -= c * vy;
+          fz -= c * vz;
+        } else {
+          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
+          const double vn = (vx * delx + vy * dely + vz * delz) / (r * r);
+          fx -= c * vn * delx;
+          fy -= c * vn * dely;
+          fz -= c * vn * delz;
+        }
+      }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (EVFLAG)
+        ev_tally_xyz_full(i, eflag_global || eflag_atom ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0,
+                          0.0, fx, fy, fz, delx, dely, delz);
+    }
+  }
+
+  // contacts of touching pairs: elastic if unbonded, damping if touching
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j][0], dely = yi - x[j][1], delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radi + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      const int jtype = type[j];
+      const bool bonded = store->find(i, tag[j]) >= 0;
+      const int ds = dampstyle[itype][jtype];
+      const bool damp = ds != DAMP_NONE && !(bonded && damp_bonds);
+      if (bonded && !damp) continue;
+      const double r = sqrt(rsq);
+      const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radi, radius[j]);
+      double fx = 0.0, fy = 0.0, fz = 0.0, evdwl = 0.0;
+      if (!bonded) {
+        const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
+        fx = fpair * delx;
+        fy = fpair * dely;
+        fz = fpair * delz;
+        if (EVFLAG && eflag_either) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
+      }
+      if (damp) {
+        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
+        if (ds == DAMP_ESYS) {
+          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
+          fx -= c * vx;
+          fy -= c * vy;
+          fz -= c * vz;
+        } else {
+          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
+          const double vn = (vx * delx + vy * dely + vz * delz) / rsq;
+          fx -= c * vn * delx;
+          fy -= c * vn * dely;
+          fz -= c * vn * delz;
+        }
+      }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+  }
+}
+
+bigint PairDEMLatticeBond::intact_bonds()
+{
+  bigint local = 0, total = 0;
+  for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
+  MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return total / 2;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double d[3] = {kstiff[i][j], epsb[i][j], dampc[i][j]};
+        const int n[2] = {dampstyle[i][j], bondable[i][j]};
+        fwrite(d, sizeof(double), 3, fp);
+        fwrite(n, sizeof(int), 2, fp);
+      }
+    }
+}
+
+void PairDEMLatticeBond::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double d[3];
+        int n[2];
+        if (me == 0) {
+          utils::sfread(FLERR, d, sizeof(double), 3, fp, nullptr, error);
+          utils::sfread(FLERR, n, sizeof(int), 2, fp, nullptr, error);
+        }
+        MPI_Bcast(d, 3, MPI_DOUBLE, 0, world);
+        MPI_Bcast(n, 2, MPI_INT, 0, world);
+        kstiff[i][j] = d[0];
+        epsb[i][j] = d[1];
+        dampc[i][j] = d[2];
+        dampstyle[i][j] = n[0];
+        bondable[i][j] = n[1];
+      }
+    }
+}
+
+void PairDEMLatticeBond::write_restart_settings(FILE *fp)
+{
+  const int n[4] = {r0_mode, create_flag, damp_bonds, maxbond};
+  fwrite(n, sizeof(int), 4, fp);
+  fwrite(&tol, sizeof(double), 1, fp);
+}
+
+void PairDEMLatticeBond::read_restart_settings(FILE *fp)
+{
+  int n[4];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, n, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, &tol, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(n, 4, MPI_INT, 0, world);
+  MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
+  r0_mode = n[0];
+  create_flag = n[1];
+  damp_bonds = n[2];
+  maxbond = n[3];
+}
+
+void *PairDEMLatticeBond::extract_peratom(const char *str, int &ncol)
+{
+  ncol = 0;
+  if (strcmp(str, "nbond") == 0) return (void *) nbond_d;
+  return nullptr;
+}
+
+double PairDEMLatticeBond::memory_usage()
+{
+  return (double) nmax * sizeof(double);
+}

@@ -1,0 +1,69 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   This header is pure physics: no LAMMPS includes.
+------------------------------------------------------------------------- */
+
+#ifndef SPHDEM_DEM_BOND_H
+#define SPHDEM_DEM_BOND_H
+
+#include <cmath>
+
+namespace SPHDEM {
+
+/* ----------------------------------------------------------------------
+   Bonded DEM, the lattice solid model (KAU13 sec. 2.2, eq. 11-13; MODEL.md sec. 2).
+   Central forces only. Sign convention: F_ij is the force ON i; e_ij is the unit vector from
+   i to j, so F = f e_ij with f > 0 pulls i towards j (attraction). In code the pair force
+   is returned as fpair with F_i = fpair * (x_i - x_j) (the LAMMPS convention), fpair = -f/r.
+
+   Bond (eq. 11):      F_ij = k_ij (r - r0) e_ij          while r <= rbreak
+     k_ij = k (r_i + r_j)/2     k: global stiffness (N/m^2 in 3D; per unit depth in 2D)
+     r0 = r_i + r_j (KAU13) or the distance at bonding (option)
+     rbreak = (1 + eps_b) r0    the bond breaks for ever once r > rbreak
+   Contact (eq. 12):   F_ij = k_ij (r - (r_i + r_j)) e_ij  only while r < r_i + r_j
+                       (repulsive only)
+   Damping (eq. 13), between touching particles, on the full relative velocity v_ij = v_i - v_j:
+     ESyS reading:     F_i = -A (2 rbar / d) v_ij,  rbar := r_i + r_j,  d = r
+                       i.e. -2A v_ij at contact, the value MODEL.md says both readings share;
+                       A in kg/s (per unit depth in 2D)
+     ratio form:       F_i = -2 zeta sqrt(k_ij m_eff) (v_ij . e) e,   m_eff = m_i m_j/(m_i + m_j)
+                       (zeta = 1: critical damping of the pair's normal oscillation)
+   Energy: bond 1/2 k_ij (r - r0)^2, contact 1/2 k_ij (r_i + r_j - r)^2 (J, per depth in 2D).
+------------------------------------------------------------------------- */
+
+struct DEMBondLaw {
+  // stiffness of a particle pair
+  static inline double kij(double k, double ri, double rj) { return 0.5 * k * (ri + rj); }
+
+  // bond: fpair (F_i = fpair * x_ij) and energy
+  static inline double bond_fpair(double kij, double r, double r0) { return -kij * (r - r0) / r; }
+  static inline double bond_energy(double kij, double r, double r0)
+  {
+    const double s = r - r0;
+    return 0.5 * kij * s * s;
+  }
+  static inline bool broken(double r, double r0, double eps_b) { return r > (1.0 + eps_b) * r0; }
+
+  // contact: repulsive only; call while r < radsum
+  static inline double contact_fpair(double kij, double r, double radsum)
+  {
+    return kij * (radsum - r) / r;
+  }
+  static inline double contact_energy(double kij, double r, double radsum)
+  {
+    const double d = radsum - r;
+    return 0.5 * kij * d * d;
+  }
+
+  // ESyS dashpot coefficient c: F_i = -c v_ij
+  static inline double esys_damp(double A, double radsum, double r) { return 2.0 * A * radsum / r; }
+  // ratio-form normal dashpot coefficient c: F_i = -c (v_ij . e) e
+  static inline double ratio_damp(double zeta, double kij, double mi, double mj)
+  {
+    return 2.0 * zeta * std::sqrt(kij * mi * mj / (mi + mj));
+  }
+};
+
+}    // namespace SPHDEM
+
+#endif
