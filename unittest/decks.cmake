@@ -65,3 +65,34 @@ sphdem_deck_test(NAME couette_lid_nve DIR examples/couette INPUT in.couette
   CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow couette
         --dt 2.5e-4 --V0 2.5e-5 --tol 0.01
   LABELS sph)
+
+# --- DEM -------------------------------------------------------------------------------------
+# triangular lattice in uniaxial stress between walls: E_2D = 2K/sqrt(3) and nu = 1/3 within 1%
+sphdem_deck_test(NAME lattice_elastic DIR examples/lattice_elastic INPUT in.lattice_elastic
+  CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_elastic/check_elastic.py elastic.dat --tol 0.01
+  LABELS dem)
+# P-wave speed of the lattice within 3%
+sphdem_deck_test(NAME lattice_pwave DIR examples/lattice_pwave INPUT in.lattice_pwave NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_pwave/check_pwave.py mode.dat pwave_theory.dat --tol 0.03
+  LABELS dem)
+# force-controlled walls: constant and variable targets reached within 1% and held
+sphdem_deck_test(NAME wall_servo DIR examples/wall_servo INPUT in.wall_servo
+  CHECK ${SPHDEM_PYTHON} ${_ex}/wall_servo/check_servo.py servo.dat --F0 5.0 --tol 0.01
+  LABELS dem)
+# a packing pulled to failure breaks the same bonds at the same steps on 1, 2 and 4 ranks,
+# with newton on and off
+set(_tension_vars nx 20 ny 10 v 5e-3 tramp 2e-3 tend 0.016)
+sphdem_deck_test(NAME tension_newton_on DIR examples/lattice_tension INPUT in.lattice_tension
+  VARS ${_tension_vars} newton on NPS 1 2 4 LABELS "dem;mpi")
+sphdem_deck_test(NAME tension_newton_off DIR examples/lattice_tension INPUT in.lattice_tension
+  VARS ${_tension_vars} newton off NPS 1 2 4 LABELS "dem;mpi")
+set(_bf)
+set(_fx)
+foreach(nw on off)
+  foreach(np 1 2 4)
+    list(APPEND _bf ${CMAKE_BINARY_DIR}/decks/tension_newton_${nw}_np${np}/breaks.dat)
+    list(APPEND _fx tension_newton_${nw}_np${np})
+  endforeach()
+endforeach()
+add_test(NAME deck.tension.breaks_agree COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_breaks.py --min-breaks 20 ${_bf})
+set_tests_properties(deck.tension.breaks_agree PROPERTIES FIXTURES_REQUIRED "${_fx}" LABELS "deck;dem;mpi")

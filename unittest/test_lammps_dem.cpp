@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-using SPHDEMTest::Lammps;
 using SPHDEMTest::error_of;
+using SPHDEMTest::Lammps;
 
 namespace {
 
@@ -25,12 +25,21 @@ namespace {
 std::vector<std::string> two_disks(const std::string &pairstyle = "dem/latticebond",
                                    const std::string &coeff = "1e6 0.01")
 {
-  return {"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
-          "boundary f f p", "comm_modify vel yes",
-          "region box block -5e-3 5e-3 -5e-3 5e-3 -5e-4 5e-4", "create_box 1 box",
-          "create_atoms 1 single 0 0 0 units box", "create_atoms 1 single 1e-3 0 0 units box",
-          "set group all diameter 1e-3", "set group all mass 1e-3", "pair_style " + pairstyle,
-          "pair_coeff 1 1 " + coeff, "compute cp all pair dem/latticebond",
+  return {"units si",
+          "dimension 2",
+          "atom_style sphere",
+          "atom_modify map array",
+          "boundary f f p",
+          "comm_modify vel yes",
+          "region box block -5e-3 5e-3 -5e-3 5e-3 -5e-4 5e-4",
+          "create_box 1 box",
+          "create_atoms 1 single 0 0 0 units box",
+          "create_atoms 1 single 1e-3 0 0 units box",
+          "set group all diameter 1e-3",
+          "set group all mass 1e-3",
+          "pair_style " + pairstyle,
+          "pair_coeff 1 1 " + coeff,
+          "compute cp all pair dem/latticebond",
           "variable dx equal x[2]-x[1]"};
 }
 
@@ -73,7 +82,8 @@ TEST(DEMBond, BreaksAtThePredictedStepOfAConstantVelocityPull)
   EXPECT_EQ(L.eval("c_cp[1]"), 0.0);
   EXPECT_EQ(L.eval("c_cp[2]"), 1.0);
   // broken for ever: pushed back together, it only feels the repulsive contact
-  L.cmds({"unfix mv", "unfix mvl", "set atom 2 x 1.005e-3", "set atom 1 x 0", "velocity all set 0 0 0"});
+  L.cmds({"unfix mv", "unfix mvl", "set atom 2 x 1.005e-3", "set atom 1 x 0",
+          "velocity all set 0 0 0"});
   L.cmd("run 0 post no");
   EXPECT_EQ(L.atom()->f[L.atom()->map(1)][0], 0.0);
   EXPECT_EQ(L.eval("c_cp[1]"), 0.0);
@@ -121,14 +131,27 @@ TEST(DEMBond, OscillatesAtSqrt2kOverM)
 TEST(DEMLattice, ConservesMomentumAndEnergy)
 {
   Lammps L;
-  L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
-          "boundary p p p", "lattice hex 1e-3", "region box block 0 12 0 7 -0.5 0.5",
-          "create_box 1 box", "create_atoms 1 box", "set group all diameter 1e-3",
-          "set group all mass 2e-3", "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5",
+  L.cmds({"units si",
+          "dimension 2",
+          "atom_style sphere",
+          "atom_modify map array",
+          "boundary p p p",
+          "lattice hex 1e-3",
+          "region box block 0 12 0 7 -0.5 0.5",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "set group all diameter 1e-3",
+          "set group all mass 2e-3",
+          "pair_style dem/latticebond",
+          "pair_coeff 1 1 1e9 0.5",
           "velocity all create 1e16 4928459 dist gaussian mom yes",
-          "fix nve all nve", "compute cp all pair dem/latticebond",
-          "variable px equal mass(all)*vcm(all,x)", "variable py equal mass(all)*vcm(all,y)",
-          "variable etot equal pe+ke", "thermo_style custom step pe ke", "timestep 1e-7"});
+          "fix nve all nve",
+          "compute cp all pair dem/latticebond",
+          "variable px equal mass(all)*vcm(all,x)",
+          "variable py equal mass(all)*vcm(all,y)",
+          "variable etot equal pe+ke",
+          "thermo_style custom step pe ke",
+          "timestep 1e-7"});
   L.cmd("run 0 post no");
   const double bonds = L.eval("c_cp[1]");
   EXPECT_EQ(bonds, 3.0 * L.atom()->natoms);    // 6 bonds per atom in a periodic hex lattice
@@ -150,16 +173,31 @@ TEST(DEMLattice, RestartWithBrokenBondsMatches)
 {
   const std::string file = "sphdem_dem_restart.bin";
   auto setup = [](Lammps &L) {
-    L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
-            "boundary f f p", "comm_modify vel yes", "lattice hex 1e-3",
-            "region box block -1 13 -1 8 -0.5 0.5", "create_box 1 box",
-            "region lat block 0 12 0 7 -0.5 0.5", "create_atoms 1 region lat",
-            "set group all diameter 1e-3", "set group all mass 2e-3",
-            "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.002",
-            "region lft block INF 1.2 INF INF INF INF", "region rgt block 10.8 INF INF INF INF INF",
-            "group lft region lft", "group rgt region rgt", "group mid subtract all lft rgt",
-            "fix pull rgt move linear 0.1 0 0 units box", "fix hold lft move linear 0 0 0 units box",
-            "fix nve mid nve", "compute cp all pair dem/latticebond", "timestep 2e-7"});
+    L.cmds({"units si",
+            "dimension 2",
+            "atom_style sphere",
+            "atom_modify map array",
+            "boundary f f p",
+            "comm_modify vel yes",
+            "lattice hex 1e-3",
+            "region box block -1 13 -1 8 -0.5 0.5",
+            "create_box 1 box",
+            "region lat block 0 12 0 7 -0.5 0.5",
+            "create_atoms 1 region lat",
+            "set group all diameter 1e-3",
+            "set group all mass 2e-3",
+            "pair_style dem/latticebond",
+            "pair_coeff 1 1 1e9 0.002",
+            "region lft block INF 1.2 INF INF INF INF",
+            "region rgt block 10.8 INF INF INF INF INF",
+            "group lft region lft",
+            "group rgt region rgt",
+            "group mid subtract all lft rgt",
+            "fix pull rgt move linear 0.1 0 0 units box",
+            "fix hold lft move linear 0 0 0 units box",
+            "fix nve mid nve",
+            "compute cp all pair dem/latticebond",
+            "timestep 2e-7"});
   };
   auto state = [](Lammps &L) {
     std::vector<double> s(2 * L.atom()->natoms);
@@ -189,7 +227,8 @@ TEST(DEMLattice, RestartWithBrokenBondsMatches)
     Lammps L;
     L.cmd("read_restart " + file);
     L.cmds({"comm_modify vel yes", "region lft block INF 1.2 INF INF INF INF",
-            "region rgt block 10.8 INF INF INF INF INF", "fix pull rgt move linear 0.1 0 0 units box",
+            "region rgt block 10.8 INF INF INF INF INF",
+            "fix pull rgt move linear 0.1 0 0 units box",
             "fix hold lft move linear 0 0 0 units box", "fix nve mid nve",
             "compute cp all pair dem/latticebond"});
     L.cmd("run 2500 post no");
@@ -234,7 +273,8 @@ TEST(DEMInput, BadInputGivesClearErrors)
     auto cmds = c.first;
     cmds.push_back("run 0 post no");
     const std::string err = error_of(cmds);
-    EXPECT_NE(err.find(c.second), std::string::npos) << "expected '" << c.second << "', got '" << err << "'";
+    EXPECT_NE(err.find(c.second), std::string::npos)
+        << "expected '" << c.second << "', got '" << err << "'";
   }
   // no radius (atom_style atomic)
   {

@@ -46,8 +46,8 @@ class FixDEMBondStore : public Fix {
   int *nbond;
   tagint **partner;
   double **r0;
-  int created;        // bonds have been formed (they are never formed twice)
-  bigint nbroken;     // broken bonds so far (global)
+  int created;       // bonds have been formed (they are never formed twice)
+  bigint nbroken;    // broken bonds so far (global)
 };
 
 }    // namespace LAMMPS_NS

@@ -32,7 +32,9 @@ using SPHDEM::PlaneWall;
 FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kw(0.0), elapsed(0.0), energy(0.0)
 {
-  if (narg < 6) utils::missing_cmd_args(FLERR, "fix wall/dem: need k_w and at least one 'side position'", error);
+  if (narg < 6)
+    utils::missing_cmd_args(FLERR, "fix wall/dem: need k_w and at least one 'side position'",
+                            error);
   kw = utils::numeric(FLERR, arg[3], false, lmp);
   if (!(kw > 0.0)) error->all(FLERR, 3, "Fix wall/dem stiffness k_w must be > 0, got {}", kw);
 
@@ -46,8 +48,11 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 4;
   while (iarg < narg) {
     const int s = side_index(arg[iarg]);
-    if (s < 0) error->all(FLERR, iarg, "Fix wall/dem: expected a wall side (xlo ... zhi), got {}", arg[iarg]);
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix wall/dem ") + arg[iarg], error);
+    if (s < 0)
+      error->all(FLERR, iarg, "Fix wall/dem: expected a wall side (xlo ... zhi), got {}",
+                 arg[iarg]);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("fix wall/dem ") + arg[iarg], error);
     Wall w;
     w.name = sides[s];
     w.dim = s / 2;
@@ -61,37 +66,50 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
     bool has_gain = false;
     while (iarg < narg && side_index(arg[iarg]) < 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix wall/dem ") + arg[iarg], error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, std::string("fix wall/dem ") + arg[iarg], error);
       if (strcmp(arg[iarg], "velocity") == 0) {
-        if (w.mode == FORCE) error->all(FLERR, iarg, "Fix wall/dem: wall {} cannot have both velocity and force", w.name);
+        if (w.mode == FORCE)
+          error->all(FLERR, iarg, "Fix wall/dem: wall {} cannot have both velocity and force",
+                     w.name);
         w.mode = VELOCITY;
         w.vel = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       } else if (strcmp(arg[iarg], "ramp") == 0) {
         w.ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (w.ramp < 0.0) error->all(FLERR, iarg + 1, "Fix wall/dem ramp time must be >= 0, got {}", w.ramp);
+        if (w.ramp < 0.0)
+          error->all(FLERR, iarg + 1, "Fix wall/dem ramp time must be >= 0, got {}", w.ramp);
       } else if (strcmp(arg[iarg], "force") == 0) {
-        if (w.mode == VELOCITY) error->all(FLERR, iarg, "Fix wall/dem: wall {} cannot have both velocity and force", w.name);
+        if (w.mode == VELOCITY)
+          error->all(FLERR, iarg, "Fix wall/dem: wall {} cannot have both velocity and force",
+                     w.name);
         w.mode = FORCE;
         if (utils::strmatch(arg[iarg + 1], "^v_")) {
           w.target_var = arg[iarg + 1] + 2;
         } else {
           w.target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-          if (w.target < 0.0) error->all(FLERR, iarg + 1, "Fix wall/dem force target is a compressive load, must be >= 0, got {}", w.target);
+          if (w.target < 0.0)
+            error->all(FLERR, iarg + 1,
+                       "Fix wall/dem force target is a compressive load, must be >= 0, got {}",
+                       w.target);
         }
       } else if (strcmp(arg[iarg], "gain") == 0) {
         w.gain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(w.gain > 0.0)) error->all(FLERR, iarg + 1, "Fix wall/dem gain must be > 0, got {}", w.gain);
+        if (!(w.gain > 0.0))
+          error->all(FLERR, iarg + 1, "Fix wall/dem gain must be > 0, got {}", w.gain);
         has_gain = true;
       } else if (strcmp(arg[iarg], "vmax") == 0) {
         w.vmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (w.vmax < 0.0) error->all(FLERR, iarg + 1, "Fix wall/dem vmax must be >= 0, got {}", w.vmax);
+        if (w.vmax < 0.0)
+          error->all(FLERR, iarg + 1, "Fix wall/dem vmax must be >= 0, got {}", w.vmax);
       } else {
         error->all(FLERR, iarg, "Unknown fix wall/dem keyword {}", arg[iarg]);
       }
       iarg += 2;
     }
     if (w.mode == FORCE && !has_gain)
-      error->all(FLERR, "Fix wall/dem: force-controlled wall {} needs a gain (m/(N s)); see the doc page", w.name);
+      error->all(FLERR,
+                 "Fix wall/dem: force-controlled wall {} needs a gain (m/(N s)); see the doc page",
+                 w.name);
     if (w.mode != FORCE && has_gain)
       error->all(FLERR, "Fix wall/dem: gain is only for a force-controlled wall ({})", w.name);
     walls.push_back(w);
@@ -104,7 +122,8 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix wall/dem: wall {} is on a periodic dimension", w.name);
   }
   if (!atom->radius_flag)
-    error->all(FLERR, "Fix wall/dem needs per-atom radii: use atom_style sphere or hybrid sphere sph");
+    error->all(FLERR,
+               "Fix wall/dem needs per-atom radii: use atom_style sphere or hybrid sphere sph");
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -127,9 +146,12 @@ void FixWallDEM::init()
   for (auto &w : walls) {
     if (w.target_var.empty()) continue;
     w.ivar = input->variable->find(w.target_var.c_str());
-    if (w.ivar < 0) error->all(FLERR, "Fix wall/dem: variable {} for wall {} does not exist", w.target_var, w.name);
+    if (w.ivar < 0)
+      error->all(FLERR, "Fix wall/dem: variable {} for wall {} does not exist", w.target_var,
+                 w.name);
     if (!input->variable->equalstyle(w.ivar))
-      error->all(FLERR, "Fix wall/dem: variable {} for wall {} is not equal-style", w.target_var, w.name);
+      error->all(FLERR, "Fix wall/dem: variable {} for wall {} is not equal-style", w.target_var,
+                 w.name);
   }
 }
 

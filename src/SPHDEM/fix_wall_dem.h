@@ -39,11 +39,11 @@ class FixWallDEM : public Fix {
     int dim, sign;       // axis; +1 for a lo wall (normal along +axis), -1 for hi
     double pos;
     int mode;
-    double vel, ramp;                  // VELOCITY
-    double target, gain, vmax;         // FORCE
+    double vel, ramp;             // VELOCITY
+    double target, gain, vmax;    // FORCE
     std::string target_var;
     int ivar;
-    double load;                       // compressive force of the particles on the wall
+    double load;    // compressive force of the particles on the wall
   };
   std::vector<Wall> walls;
   double kw;

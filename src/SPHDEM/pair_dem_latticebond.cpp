@@ -108,7 +108,8 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "tolerance") == 0) {
       tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (tol < 0.0)
-        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond tolerance must be >= 0, got {}", tol);
+        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond tolerance must be >= 0, got {}",
+                   tol);
     } else if (strcmp(arg[iarg], "bonds") == 0) {
       create_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "damp_bonds") == 0) {
@@ -116,7 +117,8 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "maxbond") == 0) {
       maxbond = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (maxbond < 1 || maxbond > 64)
-        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond maxbond must be in 1..64, got {}", maxbond);
+        error->all(FLERR, iarg + 1, "Pair_style dem/latticebond maxbond must be in 1..64, got {}",
+                   maxbond);
     } else if (strcmp(arg[iarg], "breaklog") == 0) {
       breaklog = arg[iarg + 1];
     } else {
@@ -133,16 +135,20 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
 void PairDEMLatticeBond::coeff(int narg, char **arg)
 {
   if (narg < 4)
-    error->all(FLERR, "Incorrect args for pair_coeff dem/latticebond: expected 'I J k eps_b "
-                      "[damp A | zeta z] [bond yes|no]'");
+    error->all(FLERR,
+               "Incorrect args for pair_coeff dem/latticebond: expected 'I J k eps_b "
+               "[damp A | zeta z] [bond yes|no]'");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   const double k = utils::numeric(FLERR, arg[2], false, lmp);
   const double e = utils::numeric(FLERR, arg[3], false, lmp);
-  if (!(k > 0.0)) error->all(FLERR, 2, "Pair_coeff dem/latticebond: stiffness k must be > 0, got {}", k);
-  if (!(e > 0.0)) error->all(FLERR, 3, "Pair_coeff dem/latticebond: breaking strain eps_b must be > 0, got {}", e);
+  if (!(k > 0.0))
+    error->all(FLERR, 2, "Pair_coeff dem/latticebond: stiffness k must be > 0, got {}", k);
+  if (!(e > 0.0))
+    error->all(FLERR, 3, "Pair_coeff dem/latticebond: breaking strain eps_b must be > 0, got {}",
+               e);
   int dstyle = DAMP_NONE, bond = 1;
   double dval = 0.0;
   int iarg = 4;
@@ -152,7 +158,9 @@ void PairDEMLatticeBond::coeff(int narg, char **arg)
     if (strcmp(arg[iarg], "damp") == 0 || strcmp(arg[iarg], "zeta") == 0) {
       dstyle = (arg[iarg][0] == 'd') ? DAMP_ESYS : DAMP_RATIO;
       dval = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (dval < 0.0) error->all(FLERR, iarg + 1, "Pair_coeff dem/latticebond: {} must be >= 0, got {}", arg[iarg], dval);
+      if (dval < 0.0)
+        error->all(FLERR, iarg + 1, "Pair_coeff dem/latticebond: {} must be >= 0, got {}",
+                   arg[iarg], dval);
       if (dval == 0.0) dstyle = DAMP_NONE;
     } else if (strcmp(arg[iarg], "bond") == 0) {
       bond = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -180,18 +188,21 @@ void PairDEMLatticeBond::coeff(int narg, char **arg)
 void PairDEMLatticeBond::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "Pair dem/latticebond needs per-atom radius and mass: use atom_style sphere "
-                      "or atom_style hybrid sphere sph");
+    error->all(FLERR,
+               "Pair dem/latticebond needs per-atom radius and mass: use atom_style sphere "
+               "or atom_style hybrid sphere sph");
   if (atom->map_style == Atom::MAP_NONE)
-    error->all(FLERR, "Pair dem/latticebond needs an atom map: add 'atom_modify map array' before "
-                      "the simulation box is defined");
+    error->all(FLERR,
+               "Pair dem/latticebond needs an atom map: add 'atom_modify map array' before "
+               "the simulation box is defined");
   bool damping = damp_bonds;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j] && dampstyle[i][j] != DAMP_NONE) damping = true;
   if (damping && !comm->ghost_velocity)
-    error->all(FLERR, "Pair dem/latticebond with damping needs ghost-atom velocities: add "
-                      "'comm_modify vel yes'");
+    error->all(FLERR,
+               "Pair dem/latticebond with damping needs ghost-atom velocities: add "
+               "'comm_modify vel yes'");
 
   // the bond lists: created once, found again after a restart or a new pair_style
   auto fixes = modify->get_fix_by_style("^DEM/BONDSTORE$");
@@ -215,27 +226,35 @@ void PairDEMLatticeBond::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_SIZE);
   if (create_flag && !store->created)
-    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
+    neighbor
+        ->add_request(this,
+                      NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_id(1);
 
   if (!breaklog.empty() && comm->me == 0 && !fplog) {
     fplog = fopen(breaklog.c_str(), "w");
     if (!fplog) error->one(FLERR, "Pair dem/latticebond cannot open breaklog file {}", breaklog);
     fputs("# bond breaks of pair dem/latticebond: step time id_low id_high x y z "
-          "(x y z: bond midpoint)\n", fplog);
+          "(x y z: bond midpoint)\n",
+          fplog);
   }
 }
 
 void PairDEMLatticeBond::init_list(int id, NeighList *ptr)
 {
-  if (id == 0) list = ptr;
-  else if (id == 1) listfull = ptr;
+  if (id == 0)
+    list = ptr;
+  else if (id == 1)
+    listfull = ptr;
 }
 
 double PairDEMLatticeBond::init_one(int i, int j)
 {
   if (!setflag[i][j])
-    error->all(FLERR, Error::NOLASTLINE, "Pair dem/latticebond: no coefficients for type pair {} {}; give 'pair_coeff {} {} k eps_b'", i, j, i, j);
+    error->all(FLERR, Error::NOLASTLINE,
+               "Pair dem/latticebond: no coefficients for type pair {} {}; give 'pair_coeff {} {} "
+               "k eps_b'",
+               i, j, i, j);
   kstiff[j][i] = kstiff[i][j];
   epsb[j][i] = epsb[i][j];
   dampc[j][i] = dampc[i][j];
@@ -268,7 +287,8 @@ void PairDEMLatticeBond::create_bonds()
     const int *jlist = listfull->firstneigh[i];
     for (int jj = 0; jj < listfull->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!bondable[type[i]][type[j]] || !setflag[MIN(type[i], type[j])][MAX(type[i], type[j])]) continue;
+      if (!bondable[type[i]][type[j]] || !setflag[MIN(type[i], type[j])][MAX(type[i], type[j])])
+        continue;
       const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double radsum = radius[i] + radius[j];
@@ -278,12 +298,16 @@ void PairDEMLatticeBond::create_bonds()
   }
   int any = 0;
   MPI_Allreduce(&overflow, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any) error->all(FLERR, "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond", maxbond);
+  if (any)
+    error->all(FLERR,
+               "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond",
+               maxbond);
   store->created = 1;
   bigint ends = 0, local = 0;
   for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
   MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (ends % 2) error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
+  if (ends % 2)
+    error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
   if (comm->me == 0)
     utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", ends / 2,
                    atom->natoms ? (double) ends / atom->natoms : 0.0);
@@ -310,13 +334,15 @@ void PairDEMLatticeBond::break_bonds()
         continue;
       }
       int j = atom->map(t);
-      if (j < 0) error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
+      if (j < 0)
+        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
       j = domain->closest_image(i, j);
       const double delx = x[j][0] - x[i][0], dely = x[j][1] - x[i][1], delz = x[j][2] - x[i][2];
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       if (DEMBondLaw::broken(r, store->r0[i][b], epsb[type[i]][type[j]])) {
-        rec.insert(rec.end(), {(double) tag[i], (double) t, x[i][0] + 0.5 * delx,
-                               x[i][1] + 0.5 * dely, x[i][2] + 0.5 * delz});
+        rec.insert(rec.end(),
+                   {(double) tag[i], (double) t, x[i][0] + 0.5 * delx, x[i][1] + 0.5 * dely,
+                    x[i][2] + 0.5 * delz});
         store->remove(i, t);
       } else {
         b++;
@@ -331,7 +357,8 @@ void PairDEMLatticeBond::break_bonds()
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<double> all(ntotal);
-  MPI_Allgatherv(rec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
+  MPI_Allgatherv(rec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
   const int nrec = ntotal / 5;
   for (int r = 0; r < nrec; r++) {
     const tagint ti = (tagint) all[5 * r], tj = (tagint) all[5 * r + 1];
@@ -343,7 +370,8 @@ void PairDEMLatticeBond::break_bonds()
     std::vector<int> order(nrec);
     for (int r = 0; r < nrec; r++) order[r] = r;
     std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[5 * a] < all[5 * b] || (all[5 * a] == all[5 * b] && all[5 * a + 1] < all[5 * b + 1]);
+      return all[5 * a] < all[5 * b] ||
+          (all[5 * a] == all[5 * b] && all[5 * a + 1] < all[5 * b + 1]);
     });
     for (int r : order)
       fmt::print(fplog, "{} {:.10g} {} {} {:.10g} {:.10g} {:.10g}\n", update->ntimestep,
@@ -366,9 +394,15 @@ void PairDEMLatticeBond::compute(int eflag, int vflag)
   }
   break_bonds();
   if (evflag) {
-    if (force->newton_pair) eval<1, 1>(); else eval<1, 0>();
+    if (force->newton_pair)
+      eval<1, 1>();
+    else
+      eval<1, 0>();
   } else {
-    if (force->newton_pair) eval<0, 1>(); else eval<0, 0>();
+    if (force->newton_pair)
+      eval<0, 1>();
+    else
+      eval<0, 0>();
   }
   if (vflag_fdotr) virial_fdotr_compute();
 
@@ -400,7 +434,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
     const int itype = type[i];
     for (int b = 0; b < nb[i]; b++) {
       int j = atom->map(partner[i][b]);
-      if (j < 0) error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", partner[i][b], tag[i]);
+      if (j < 0)
+        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing",
+                   partner[i][b], tag[i]);
       j = domain->closest_image(i, j);
       const int jtype = type[j];
       const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
@@ -428,8 +464,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
       f[i][1] += fy;
       f[i][2] += fz;
       if (EVFLAG)
-        ev_tally_xyz_full(i, eflag_global || eflag_atom ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0,
-                          0.0, fx, fy, fz, delx, dely, delz);
+        ev_tally_xyz_full(
+            i, eflag_global || eflag_atom ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0, 0.0,
+            fx, fy, fz, delx, dely, delz);
     }
   }
 

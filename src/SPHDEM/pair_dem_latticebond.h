@@ -47,9 +47,9 @@ class PairDEMLatticeBond : public Pair {
 
   // settings
   int r0_mode;
-  double tol;           // bonding gap tolerance, relative to the mean radius
-  int create_flag;      // form bonds at the first setup
-  int damp_bonds;       // damp every intact bond, not only touching pairs
+  double tol;         // bonding gap tolerance, relative to the mean radius
+  int create_flag;    // form bonds at the first setup
+  int damp_bonds;     // damp every intact bond, not only touching pairs
   int maxbond;
   std::string breaklog;
   FILE *fplog;
