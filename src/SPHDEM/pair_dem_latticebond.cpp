@@ -39,7 +39,7 @@ static const char STORE_ID[] = "SPHDEM_DEM_BONDS";
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16),
     fplog(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr), dampstyle(nullptr),
-    bondable(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0)
+    bondable(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), bpart(nullptr), nmax(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -53,6 +53,7 @@ PairDEMLatticeBond::~PairDEMLatticeBond()
 {
   delete[] pvector;
   memory->destroy(nbond_d);
+  memory->destroy(bpart);
   if (fplog) fclose(fplog);
   if (allocated) {
     memory->destroy(setflag);
@@ -318,7 +319,7 @@ void PairDEMLatticeBond::create_bonds()
    all ranks learn every break of this step (breaks are rare, so one allgather is cheap)
 ------------------------------------------------------------------------- */
 
-void PairDEMLatticeBond::break_bonds()
+bool PairDEMLatticeBond::break_bonds()
 {
   double **x = atom->x;
   int *type = atom->type;
@@ -344,6 +345,7 @@ void PairDEMLatticeBond::break_bonds()
                    {(double) tag[i], (double) t, x[i][0] + 0.5 * delx, x[i][1] + 0.5 * dely,
                     x[i][2] + 0.5 * delz});
         store->remove(i, t);
+        for (int k = b; k < store->nbond[i]; k++) bpart[i][k] = bpart[i][k + 1];
       } else {
         b++;
       }
@@ -351,7 +353,7 @@ void PairDEMLatticeBond::break_bonds()
   }
   int nmine = (int) rec.size(), ntotal = 0;
   MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
-  if (ntotal == 0) return;
+  if (ntotal == 0) return false;
 
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
@@ -380,6 +382,23 @@ void PairDEMLatticeBond::break_bonds()
                  all[5 * r + 4]);
     fflush(fplog);
   }
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   local index of every bond partner's closest image; valid until the next reneighboring
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::map_partners()
+{
+  tagint *tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int b = 0; b < store->nbond[i]; b++) {
+      const int j = atom->map(store->partner[i][b]);
+      if (j < 0)
+        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", store->partner[i][b], tag[i]);
+      bpart[i][b] = domain->closest_image(i, j);
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -387,12 +406,18 @@ void PairDEMLatticeBond::break_bonds()
 void PairDEMLatticeBond::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  bool remap = (neighbor->ago == 0);
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(nbond_d);
+    memory->destroy(bpart);
     memory->create(nbond_d, nmax, "pair:nbond");
+    memory->create(bpart, nmax, maxbond, "pair:bpart");
+    remap = true;
   }
-  break_bonds();
+  if (remap) map_partners();
+  // breaks remove entries from both lists; partners on other ranks shift their lists too
+  if (break_bonds()) map_partners();
   if (evflag) {
     if (force->newton_pair)
       eval<1, 1>();
@@ -426,18 +451,17 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int *nb = store->nbond;
-  tagint **partner = store->partner;
   double **r0 = store->r0;
 
-  // bonds: every bond is visited from both of its atoms, each taking its own force
+  // bonds: a bond between two local atoms, or with newton on, is computed once by its lower-ID
+  // atom and acts on both (ghost forces are summed into their owners); with newton off a bond
+  // to a ghost is computed on both ranks, each applying its own half
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     for (int b = 0; b < nb[i]; b++) {
-      int j = atom->map(partner[i][b]);
-      if (j < 0)
-        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing",
-                   partner[i][b], tag[i]);
-      j = domain->closest_image(i, j);
+      const int j = bpart[i][b];
+      const bool jlocal = j < nlocal;
+      if ((jlocal || NEWTON_PAIR) && tag[i] > tag[j]) continue;
       const int jtype = type[j];
       const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
@@ -463,10 +487,16 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
+      const bool both = jlocal || NEWTON_PAIR;
+      if (both) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
       if (EVFLAG)
-        ev_tally_xyz_full(
-            i, eflag_global || eflag_atom ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0, 0.0,
-            fx, fy, fz, delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, both ? 1 : 0,
+                     eflag_either ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0, 0.0, fx, fy,
+                     fz, delx, dely, delz);
     }
   }
 

@@ -62,11 +62,13 @@ class PairDEMLatticeBond : public Pair {
   class FixDEMBondStore *store;
   class NeighList *listfull;    // occasional full list, for bond creation
   double *nbond_d;              // per-atom intact bond count, for output
+  int **bpart;                  // local index of each bond partner's closest image
   int nmax;
 
   void allocate();
   void create_bonds();
-  void break_bonds();
+  bool break_bonds();
+  void map_partners();
   template <int EVFLAG, int NEWTON_PAIR> void eval();
 };
 
