@@ -341,10 +341,20 @@ void PairSPHQuinticViscous::grow_peratom()
 
 /* ---------------------------------------------------------------------- */
 
+void PairSPHQuinticViscous::select_pairs()
+{
+  lv.inum = list->inum;
+  lv.ilist = list->ilist;
+  lv.numneigh = list->numneigh;
+  lv.firstneigh = list->firstneigh;
+  pmass = atom->rmass;
+}
+
 void PairSPHQuinticViscous::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_peratom();
+  select_pairs();
   const int newton = force->newton_pair;
 
   // velocities the sums see: the atoms' own, or with extrapolated wall velocities
@@ -437,7 +447,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pas
 {
   const double *const *const x = atom->x;
   double *const *const f = atom->f;
-  const double *const rmass = atom->rmass;
+  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
   const double *const mass = atom->mass;
   const int *const type = atom->type;
   const int *const mask = atom->mask;
@@ -445,10 +455,10 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pas
   const int bbit = rep_groupbit;
   const double r0sq = repulsion.r0sq;
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
+  const int inum = lv.inum;
+  const int *const ilist = lv.ilist;
+  const int *const numneigh = lv.numneigh;
+  int **const firstneigh = lv.firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -514,10 +524,10 @@ template <int NEWTON_PAIR> void PairSPHQuinticViscous::boundary_pass()
 
   if (nall > 0) memset(bsum[0], 0, sizeof(double) * (size_t) nall * NS);
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
+  const int inum = lv.inum;
+  const int *const ilist = lv.ilist;
+  const int *const numneigh = lv.numneigh;
+  int **const firstneigh = lv.firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -572,7 +582,7 @@ void PairSPHQuinticViscous::strain_rate_pass(const double *const *const v)
   constexpr int NG = DIM * DIM;
   const double *const *const x = atom->x;
   const double *const rho = atom->rho;
-  const double *const rmass = atom->rmass;
+  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
   const double *const mass = atom->mass;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
@@ -583,10 +593,10 @@ void PairSPHQuinticViscous::strain_rate_pass(const double *const *const v)
 
   memset(G, 0, sizeof(double) * (size_t) nall * NG);
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
+  const int inum = lv.inum;
+  const int *const ilist = lv.ilist;
+  const int *const numneigh = lv.numneigh;
+  int **const firstneigh = lv.firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -639,6 +649,11 @@ template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
     const int itype = type[i];
     const double p = eos[itype].pressure(rho[i]);
     pressure[i] = p;
+    if (!(rho[i] > 0.0)) {    // a particle outside every SPH sum (e.g. a DEM-coupled one)
+      const int nc = (mode == VISC_FULL || mode == VISC_FULL_STAB) ? NC : 1;
+      for (int c = 0; c < nc; c++) sfac[(size_t) i * nc + c] = 0.0;
+      continue;
+    }
     if (mode == VISC_FULL || mode == VISC_FULL_STAB) {
       SPHDEM::strain_from_velgrad<DIM>(eps[i], gradv[i], trace_factor);
       SPHDEM::stress_over_rhosq<DIM>(sfac + (size_t) i * NC, p, mu[itype], eps[i], rho[i]);
@@ -662,7 +677,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
   const double beta = stab_beta;
   const double *const rho = atom->rho;
   double *const drho = atom->drho;
-  const double *const rmass = atom->rmass;
+  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
   const double *const mass = atom->mass;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
@@ -671,10 +686,10 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
   const double *const S = sfac;
   const double *const muv = mu.data();
 
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
+  const int inum = lv.inum;
+  const int *const ilist = lv.ilist;
+  const int *const numneigh = lv.numneigh;
+  int **const firstneigh = lv.firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];

@@ -89,6 +89,15 @@ class PairSPHQuinticViscous : public Pair {
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
   int comm_stage;      // which array pack_*_comm moves
 
+  // the pairs and masses the SPH passes see: the whole neighbour list and the atoms' masses
+  // here; pair sph-dem/coupled narrows both
+  struct ListView {
+    int inum;
+    int *ilist, *numneigh, **firstneigh;
+  } lv;
+  const double *pmass;    // per-atom mass for the SPH sums, or null for per-type masses
+  virtual void select_pairs();
+
   void allocate();
   void grow_peratom();
   void set_material(int, double, double, double, int);
