@@ -20,7 +20,7 @@ set(SPHDEM_TEST_ENV
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1")
 
-foreach(t plugin sph_pair dem)
+foreach(t plugin sph_pair dem coupled)
   add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_lammps_${t} PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)
   target_include_directories(test_lammps_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")
@@ -37,7 +37,12 @@ endforeach()
 # deck; COMPARE checks that <file> (a sorted text dump) agrees between the rank counts to
 # 1e-10 relative.
 function(sphdem_deck_test)
-  cmake_parse_arguments(D "" "NAME;DIR;INPUT;COMPARE" "VARS;NPS;CHECK;LABELS" ${ARGN})
+  cmake_parse_arguments(D "ALLOW_WARNINGS" "NAME;DIR;INPUT;COMPARE" "VARS;NPS;CHECK;LABELS" ${ARGN})
+  # atom_style hybrid sphere sph always warns that it has per-type and per-atom masses
+  set(fail_regex "ERROR|WARNING")
+  if(D_ALLOW_WARNINGS)
+    set(fail_regex "ERROR")
+  endif()
   if(NOT D_NPS)
     set(D_NPS 1 2)
   endif()
@@ -68,7 +73,7 @@ function(sphdem_deck_test)
              WORKING_DIRECTORY "${work}")
     set_tests_properties(deck.${D_NAME}.np${np} PROPERTIES
       ENVIRONMENT "${SPHDEM_TEST_ENV}" LABELS "deck;${D_LABELS}" FIXTURES_SETUP ${D_NAME}_np${np}
-      FAIL_REGULAR_EXPRESSION "ERROR|WARNING")
+      FAIL_REGULAR_EXPRESSION "${fail_regex}")
     list(APPEND fixtures ${D_NAME}_np${np})
     if(D_CHECK)
       add_test(NAME deck.${D_NAME}.np${np}.check COMMAND ${D_CHECK} WORKING_DIRECTORY "${work}")

@@ -96,3 +96,18 @@ foreach(nw on off)
 endforeach()
 add_test(NAME deck.tension.breaks_agree COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_breaks.py --min-breaks 20 ${_bf})
 set_tests_properties(deck.tension.breaks_agree PROPERTIES FIXTURES_REQUIRED "${_fx}" LABELS "deck;dem;mpi")
+
+# --- SPH-DEM coupling --------------------------------------------------------------------------
+# Couette flow between walls of DEM particles (SPH-type coupling): within 2% at N = 20 at all
+# output times (start-up included), on 1 and 2 ranks, and with newton off
+foreach(nw on off)
+  sphdem_deck_test(NAME couette_dem_newton_${nw} DIR examples/couette_dem INPUT in.couette_dem
+    VARS N 20 bnd adami newton ${nw} COMPARE final.dump ALLOW_WARNINGS
+    CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow couette
+          --dt 2.5e-4 --V0 2.5e-5 --tol 0.02
+    LABELS coupled)
+endforeach()
+add_test(NAME deck.couette_dem.newton_agree COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-10
+  ${CMAKE_BINARY_DIR}/decks/couette_dem_newton_on_np1/final.dump ${CMAKE_BINARY_DIR}/decks/couette_dem_newton_off_np1/final.dump)
+set_tests_properties(deck.couette_dem.newton_agree PROPERTIES LABELS "deck;coupled"
+  FIXTURES_REQUIRED "couette_dem_newton_on_np1;couette_dem_newton_off_np1")

@@ -5,7 +5,8 @@ set(SPHDEM_STYLE_SOURCES
   fix_sph_predcorr.cpp
   pair_dem_latticebond.cpp
   fix_dem_bondstore.cpp
-  fix_wall_dem.cpp)
+  fix_wall_dem.cpp
+  pair_sph_dem_coupled.cpp)
 
 add_library(sphdemplugin MODULE sphdem_plugin.cpp ${SPHDEM_STYLE_SOURCES})
 target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"

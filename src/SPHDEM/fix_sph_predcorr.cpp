@@ -100,9 +100,11 @@ void FixSPHPredCorr::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix sph/predcorr does not support run_style respa");
   sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
+  if (!sph) sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
   if (!sph)
     error->all(FLERR,
-               "Fix sph/predcorr needs pair_style sph/quintic/viscous (alone or in a hybrid)");
+               "Fix sph/predcorr needs pair_style sph/quintic/viscous or sph-dem/coupled "
+               "(alone or in a hybrid)");
 }
 
 void FixSPHPredCorr::reset_dt()

@@ -396,7 +396,8 @@ void PairDEMLatticeBond::map_partners()
     for (int b = 0; b < store->nbond[i]; b++) {
       const int j = atom->map(store->partner[i][b]);
       if (j < 0)
-        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", store->partner[i][b], tag[i]);
+        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing",
+                   store->partner[i][b], tag[i]);
       bpart[i][b] = domain->closest_image(i, j);
     }
 }

@@ -308,7 +308,9 @@ double PairSPHQuinticViscous::init_one(int i, int j)
                  "Pair sph/quintic/viscous: type {} has no material; give "
                  "'pair_coeff {} {} rho0 c0 mu h'",
                  t, t, t);
-  if (setflag[i][j] == 0) hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
+  // no smoothing length of its own (a mixed pair, or sph-dem/coupled's "I J sph"): mix
+  if (setflag[i][j] == 0 || !(hcoeff[i][j] > 0.0))
+    hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
 
   hcoeff[j][i] = hcoeff[i][j];
   const int n = atom->ntypes + 1;

@@ -11,6 +11,7 @@
 #include "fix_sph_predcorr.h"
 #include "fix_wall_dem.h"
 #include "pair_dem_latticebond.h"
+#include "pair_sph_dem_coupled.h"
 #include "pair_sph_quintic_viscous.h"
 
 using namespace LAMMPS_NS;
@@ -23,6 +24,10 @@ Pair *sph_quintic_viscous_creator(LAMMPS *lmp)
 Fix *sph_predcorr_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSPHPredCorr(lmp, argc, argv);
+}
+Pair *sph_dem_coupled_creator(LAMMPS *lmp)
+{
+  return new PairSPHDEMCoupled(lmp);
 }
 Pair *dem_latticebond_creator(LAMMPS *lmp)
 {
@@ -62,6 +67,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "dem/latticebond";
   plugin.info = "SPHDEM bonded DEM, lattice solid model (KAU13 eq. 11-13)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &dem_latticebond_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "pair";
+  plugin.name = "sph-dem/coupled";
+  plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type pair (KAU13 sec. 2.3)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_dem_coupled_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

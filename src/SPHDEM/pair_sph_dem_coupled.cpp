@@ -1,0 +1,431 @@
+/* ----------------------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+
+   pair_style sph-dem/coupled: pair sph/quintic/viscous over fluid-fluid and SPH-type coupled
+   pairs, plus elastic contact and damping over DEM-type coupled pairs. The two pair sets are
+   filtered from one neighbour list at each reneighboring, so neither pass tests a pair's mode.
+   The contact law is physics/sphdem_dem_bond.h, shared with pair dem/latticebond.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_dem_coupled.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include "physics/sphdem_dem_bond.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using SPHDEM::DEMBondLaw;
+
+PairSPHDEMCoupled::PairSPHDEMCoupled(LAMMPS *lmp) :
+    PairSPHQuinticViscous(lmp), pmode(nullptr), kc(nullptr), dampc(nullptr), dampstyle(nullptr),
+    nsph_alloc(0), ndem_alloc(0), nilist(0), sph_num(nullptr), dem_num(nullptr), sph_first(nullptr),
+    dem_first(nullptr), sph_pairs(nullptr), dem_pairs(nullptr), dem_inum(0), dem_ilist(nullptr),
+    last_build(-1), mbuf(nullptr), mbuf_n(0)
+{
+}
+
+PairSPHDEMCoupled::~PairSPHDEMCoupled()
+{
+  memory->destroy(pmode);
+  memory->destroy(kc);
+  memory->destroy(dampc);
+  memory->destroy(dampstyle);
+  memory->destroy(sph_num);
+  memory->destroy(dem_num);
+  memory->sfree(sph_first);
+  memory->sfree(dem_first);
+  memory->destroy(sph_pairs);
+  memory->destroy(dem_pairs);
+  memory->destroy(dem_ilist);
+  memory->destroy(mbuf);
+}
+
+void PairSPHDEMCoupled::allocate_coupled()
+{
+  const int n = atom->ntypes + 1;
+  memory->create(pmode, n, n, "pair:mode");
+  memory->create(kc, n, n, "pair:kc");
+  memory->create(dampc, n, n, "pair:dampc");
+  memory->create(dampstyle, n, n, "pair:dampstyle");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      pmode[i][j] = MODE_NONE;
+      kc[i][j] = dampc[i][j] = 0.0;
+      dampstyle[i][j] = 0;
+    }
+  msph.assign(n, 0.0);
+  virt.assign(n, 0);
+  maxrad.assign(n, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho0 c0 mu h [gamma g] [virtual] [mass m]   material of types I
+   pair_coeff I J h  |  I J sph [h]                           SPH pairs (SPH-type coupling)
+   pair_coeff I J dem k [damp A | zeta z]                     DEM-type coupling
+------------------------------------------------------------------------- */
+
+void PairSPHDEMCoupled::coeff(int narg, char **arg)
+{
+  if (narg < 3) error->all(FLERR, "Incorrect args for pair_coeff sph-dem/coupled");
+  if (!allocated) {
+    allocate();
+    allocate_coupled();
+  }
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  if (strcmp(arg[2], "dem") == 0) {
+    if (narg != 4 && narg != 6)
+      error->all(
+          FLERR,
+          "Incorrect args for pair_coeff sph-dem/coupled: expected 'I J dem k [damp A | zeta z]'");
+    const double k = utils::numeric(FLERR, arg[3], false, lmp);
+    if (!(k > 0.0))
+      error->all(FLERR, 3, "Pair_coeff sph-dem/coupled: contact stiffness k must be > 0, got {}",
+                 k);
+    int ds = 0;
+    double dv = 0.0;
+    if (narg == 6) {
+      if (strcmp(arg[4], "damp") == 0)
+        ds = 1;
+      else if (strcmp(arg[4], "zeta") == 0)
+        ds = 2;
+      else
+        error->all(FLERR, 4, "Unknown pair_coeff sph-dem/coupled keyword {}", arg[4]);
+      dv = utils::numeric(FLERR, arg[5], false, lmp);
+      if (dv < 0.0)
+        error->all(FLERR, 5, "Pair_coeff sph-dem/coupled: {} must be >= 0, got {}", arg[4], dv);
+    }
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i); j <= jhi; j++) {
+        pmode[i][j] = MODE_DEM;
+        kc[i][j] = k;
+        dampstyle[i][j] = ds;
+        dampc[i][j] = dv;
+        setflag[i][j] = 1;
+      }
+    return;
+  }
+
+  if (strcmp(arg[2], "sph") == 0) {
+    if (narg > 4)
+      error->all(FLERR, "Incorrect args for pair_coeff sph-dem/coupled: expected 'I J sph [h]'");
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i); j <= jhi; j++) {
+        pmode[i][j] = MODE_SPH;
+        if (narg == 4) {
+          const double h = utils::numeric(FLERR, arg[3], false, lmp);
+          if (!(h > 0.0))
+            error->all(FLERR, 3,
+                       "Pair_coeff sph-dem/coupled: smoothing length h must be > 0, got {}", h);
+          hcoeff[i][j] = h;
+        }
+        setflag[i][j] = 1;
+      }
+    return;
+  }
+
+  // material lines: strip 'virtual' and 'mass m', hand the rest to sph/quintic/viscous
+  std::vector<char *> rest(arg, arg + narg);
+  bool is_virtual = false;
+  double m = 0.0;
+  for (size_t k = 2; k < rest.size();) {
+    if (strcmp(rest[k], "virtual") == 0) {
+      is_virtual = true;
+      rest.erase(rest.begin() + k);
+    } else if (strcmp(rest[k], "mass") == 0) {
+      if (k + 1 >= rest.size())
+        utils::missing_cmd_args(FLERR, "pair_coeff sph-dem/coupled mass", error);
+      m = utils::numeric(FLERR, rest[k + 1], false, lmp);
+      if (!(m > 0.0))
+        error->all(FLERR, "Pair_coeff sph-dem/coupled: SPH mass must be > 0, got {}", m);
+      rest.erase(rest.begin() + k, rest.begin() + k + 2);
+    } else {
+      k++;
+    }
+  }
+  PairSPHQuinticViscous::coeff((int) rest.size(), rest.data());
+  for (int i = ilo; i <= ihi; i++) {
+    if (m > 0.0) msph[i] = m;
+    if (is_virtual) {
+      if (ilo != jlo || ihi != jhi)
+        error->all(FLERR,
+                   "Pair_coeff sph-dem/coupled: 'virtual' is for a type's material line 'I I ...'");
+      virt[i] = 1;
+    }
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (is_virtual) {
+        // no SPH pairs among virtual particles (DEM handles them); the pair stays set so
+        // that pair_style hybrid accepts the line, and is filtered out of every pass
+        pmode[i][j] = MODE_NONE;
+      } else {
+        pmode[i][j] = MODE_SPH;
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDEMCoupled::init_style()
+{
+  bool any_dem = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && pmode[i][j] == MODE_DEM) any_dem = true;
+  if (any_dem && (!atom->radius_flag || !atom->rmass_flag))
+    error->all(FLERR,
+               "Pair sph-dem/coupled with DEM-type coupling needs per-atom radius and mass: "
+               "use atom_style hybrid sphere sph");
+  PairSPHQuinticViscous::init_style();
+
+  const int n = atom->ntypes + 1;
+  std::vector<double> onerad(n, 0.0);
+  if (atom->radius_flag)
+    for (int i = 0; i < atom->nlocal; i++)
+      onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  maxrad.assign(n, 0.0);
+  MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
+  last_build = -1;
+}
+
+double PairSPHDEMCoupled::init_one(int i, int j)
+{
+  if (setflag[i][j] && pmode[i][j] == MODE_DEM) {
+    pmode[j][i] = MODE_DEM;
+    kc[j][i] = kc[i][j];
+    dampc[j][i] = dampc[i][j];
+    dampstyle[j][i] = dampstyle[i][j];
+    const int n = atom->ntypes + 1;
+    kern[(size_t) i * n + j].cutsq = kern[(size_t) j * n + i].cutsq = 0.0;
+    return maxrad[i] + maxrad[j];
+  }
+  const double cut = PairSPHQuinticViscous::init_one(i, j);
+  pmode[i][j] = pmode[j][i] = (virt[i] && virt[j]) ? MODE_NONE : MODE_SPH;
+  return cut;
+}
+
+/* ----------------------------------------------------------------------
+   split the neighbour list by coupling mode, at every reneighboring
+------------------------------------------------------------------------- */
+
+void PairSPHDEMCoupled::filter_lists()
+{
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  int **firstneigh = list->firstneigh;
+  const int *numneigh = list->numneigh;
+  const int *type = atom->type;
+  int total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+  if (total > nsph_alloc) {
+    nsph_alloc = ndem_alloc = total;
+    memory->destroy(sph_pairs);
+    memory->destroy(dem_pairs);
+    memory->create(sph_pairs, MAX(1, total), "pair:sph_pairs");
+    memory->create(dem_pairs, MAX(1, total), "pair:dem_pairs");
+  }
+  const int nmaxatom = atom->nmax;
+  if (nmaxatom > nilist) {
+    nilist = nmaxatom;
+    memory->destroy(sph_num);
+    memory->destroy(dem_num);
+    memory->sfree(sph_first);
+    memory->sfree(dem_first);
+    memory->destroy(dem_ilist);
+    memory->create(sph_num, nilist, "pair:sph_num");
+    memory->create(dem_num, nilist, "pair:dem_num");
+    sph_first = (int **) memory->smalloc(sizeof(int *) * nilist, "pair:sph_first");
+    dem_first = (int **) memory->smalloc(sizeof(int *) * nilist, "pair:dem_first");
+    memory->create(dem_ilist, nilist, "pair:dem_ilist");
+  }
+  int ns = 0, nd = 0;
+  dem_inum = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    sph_first[i] = sph_pairs + ns;
+    dem_first[i] = dem_pairs + nd;
+    int cs = 0, cd = 0;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int mode = pmode[type[i]][type[j]];
+      if (mode == MODE_SPH)
+        sph_pairs[ns + cs++] = jlist[jj];
+      else if (mode == MODE_DEM)
+        dem_pairs[nd + cd++] = jlist[jj];
+    }
+    sph_num[i] = cs;
+    dem_num[i] = cd;
+    ns += cs;
+    nd += cd;
+    if (cd) dem_ilist[dem_inum++] = i;
+  }
+}
+
+void PairSPHDEMCoupled::select_pairs()
+{
+  if (neighbor->lastcall != last_build) {
+    filter_lists();
+    last_build = neighbor->lastcall;
+  }
+  lv.inum = list->inum;
+  lv.ilist = list->ilist;
+  lv.numneigh = sph_num;
+  lv.firstneigh = sph_first;
+
+  // SPH masses: a type's override (virtual DEM particles) or the atom's own mass
+  bool any = false;
+  for (size_t t = 1; t < msph.size(); t++)
+    if (msph[t] > 0.0) any = true;
+  if (!any) {
+    pmass = atom->rmass;
+    return;
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > mbuf_n) {
+    mbuf_n = atom->nmax;
+    memory->destroy(mbuf);
+    memory->create(mbuf, mbuf_n, "pair:msph");
+  }
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    const double m = msph[type[i]];
+    mbuf[i] = m > 0.0 ? m : (atom->rmass ? atom->rmass[i] : atom->mass[type[i]]);
+  }
+  pmass = mbuf;
+}
+
+void PairSPHDEMCoupled::compute(int eflag, int vflag)
+{
+  PairSPHQuinticViscous::compute(eflag, vflag);
+  if (dem_inum == 0) return;
+  if (evflag) {
+    if (force->newton_pair)
+      contact_pass<1, 1>();
+    else
+      contact_pass<1, 0>();
+  } else {
+    if (force->newton_pair)
+      contact_pass<0, 1>();
+    else
+      contact_pass<0, 0>();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   DEM-type coupling: elastic repulsive contact (eq. 12) and damping (eq. 13) between an SPH
+   particle (its atom radius is its contact radius) and a DEM particle
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON_PAIR> void PairSPHDEMCoupled::contact_pass()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int ii = 0; ii < dem_inum; ii++) {
+    const int i = dem_ilist[ii];
+    const int itype = type[i];
+    const int *jlist = dem_first[i];
+    for (int jj = 0; jj < dem_num[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      const int jtype = type[j];
+      const double r = sqrt(rsq);
+      const double kij = DEMBondLaw::kij(kc[itype][jtype], radius[i], radius[j]);
+      const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
+      double fx = fpair * delx, fy = fpair * dely, fz = fpair * delz;
+      const int ds = dampstyle[itype][jtype];
+      if (ds) {
+        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
+        if (ds == 1) {
+          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
+          fx -= c * vx;
+          fy -= c * vy;
+          fz -= c * vz;
+        } else {
+          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
+          const double vn = (vx * delx + vy * dely + vz * delz) / rsq;
+          fx -= c * vn * delx;
+          fy -= c * vn * dely;
+          fz -= c * vn * delz;
+        }
+      }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (NEWTON_PAIR || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR,
+                     eflag_either ? DEMBondLaw::contact_energy(kij, r, radsum) : 0.0, 0.0, fx, fy,
+                     fz, delx, dely, delz);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDEMCoupled::write_restart(FILE *fp)
+{
+  PairSPHQuinticViscous::write_restart(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&msph[i], sizeof(double), 1, fp);
+    fwrite(&virt[i], sizeof(int), 1, fp);
+    for (int j = i; j <= atom->ntypes; j++) {
+      const int n[2] = {pmode[i][j], dampstyle[i][j]};
+      const double d[2] = {kc[i][j], dampc[i][j]};
+      fwrite(n, sizeof(int), 2, fp);
+      fwrite(d, sizeof(double), 2, fp);
+    }
+  }
+}
+
+void PairSPHDEMCoupled::read_restart(FILE *fp)
+{
+  PairSPHQuinticViscous::read_restart(fp);
+  allocate_coupled();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) {
+      utils::sfread(FLERR, &msph[i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &virt[i], sizeof(int), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&msph[i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&virt[i], 1, MPI_INT, 0, world);
+    for (int j = i; j <= atom->ntypes; j++) {
+      int n[2];
+      double d[2];
+      if (me == 0) {
+        utils::sfread(FLERR, n, sizeof(int), 2, fp, nullptr, error);
+        utils::sfread(FLERR, d, sizeof(double), 2, fp, nullptr, error);
+      }
+      MPI_Bcast(n, 2, MPI_INT, 0, world);
+      MPI_Bcast(d, 2, MPI_DOUBLE, 0, world);
+      pmode[i][j] = n[0];
+      dampstyle[i][j] = n[1];
+      kc[i][j] = d[0];
+      dampc[i][j] = d[1];
+    }
+  }
+}

@@ -1,0 +1,63 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
+   https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sph-dem/coupled,PairSPHDEMCoupled);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPH_DEM_COUPLED_H
+#define LMP_PAIR_SPH_DEM_COUPLED_H
+
+#include "pair_sph_quintic_viscous.h"
+
+namespace LAMMPS_NS {
+
+// SPH among fluid particles plus the SPH-DEM coupling of KAU13 sec. 2.3, per type pair:
+//   SPH type: DEM particles act as virtual SPH particles toward SPH particles (every SPH sum)
+//   DEM type: SPH particles act as DEM particles toward DEM particles (contact and damping)
+// DEM particles among themselves are left to pair dem/latticebond under hybrid/overlay.
+class PairSPHDEMCoupled : public PairSPHQuinticViscous {
+ public:
+  enum { MODE_NONE = 0, MODE_SPH = 1, MODE_DEM = 2 };
+
+  PairSPHDEMCoupled(class LAMMPS *);
+  ~PairSPHDEMCoupled() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+
+ protected:
+  int **pmode;                 // per type pair: MODE_SPH or MODE_DEM
+  double **kc, **dampc;        // DEM-type coupling: stiffness, damping value
+  int **dampstyle;             // 0 none, 1 ESyS (damp A), 2 ratio (zeta)
+  std::vector<double> msph;    // per type: SPH mass of a virtual particle (0: its own)
+  std::vector<int> virt;       // per type: SPH properties only, no pairs among themselves
+  std::vector<double> maxrad;
+
+  // the two pair lists, filtered from the style's neighbour list at every reneighboring
+  int nsph_alloc, ndem_alloc, nilist;
+  int *sph_num, *dem_num, **sph_first, **dem_first;
+  int *sph_pairs, *dem_pairs;
+  int dem_inum;
+  int *dem_ilist;
+  bigint last_build;
+  double *mbuf;    // per-atom SPH masses, when a type overrides them
+  int mbuf_n;
+
+  void allocate_coupled();
+  void select_pairs() override;
+  void filter_lists();
+  template <int EVFLAG, int NEWTON_PAIR> void contact_pass();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,101 @@
+// LAMMPS-in-the-loop tests of pair sph-dem/coupled (issue 5): momentum of a closed mixed
+// SPH + DEM system in a periodic box, in both coupling modes, and its bad-input errors.
+
+#include "lammps_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using SPHDEMTest::error_of;
+using SPHDEMTest::Lammps;
+
+namespace {
+// fluid (type 1) on a square lattice with a block of DEM disks (type 2) inside, periodic
+std::vector<std::string> mixed_box(const std::string &coupling, const std::string &newton)
+{
+  return {"units si",
+          "dimension 2",
+          "atom_style hybrid sphere sph",
+          "atom_modify map array",
+          "newton " + newton,
+          "boundary p p p",
+          "comm_modify vel yes",
+          "neighbor 3e-4 bin",
+          "region box block 0 16e-3 0 16e-3 -5e-4 5e-4",
+          "create_box 2 box",
+          "lattice sq 1e-3 origin 0.5 0.5 0",
+          "create_atoms 1 box",
+          "region blk block 5e-3 11e-3 5e-3 11e-3 INF INF units box",
+          "set region blk type 2",
+          "group fluid type 1",
+          "group dem type 2",
+          "set group all diameter 1e-3",
+          "set group fluid mass 1e-3",
+          "set group dem density/disc 2700",
+          "set group all sph/rho 1000",
+          "pair_style hybrid/overlay sph-dem/coupled dem/latticebond",
+          "pair_coeff 1 1 sph-dem/coupled 1000 10 1.0 1e-3",
+          "pair_coeff 2 2 sph-dem/coupled 1000 10 1.0 1e-3 virtual mass 1e-3",
+          "pair_coeff 1 2 sph-dem/coupled " + coupling,
+          "pair_coeff 2 2 dem/latticebond 1e6 0.5 zeta 0.3"};
+}
+
+void momentum(const std::string &coupling, const std::string &newton)
+{
+  Lammps L;
+  L.cmds(mixed_box(coupling, newton));
+  // one integrator for every particle: then the pairwise forces conserve momentum exactly
+  L.cmds({"velocity all create 1e18 4928459 dist gaussian mom yes",
+          "variable rn atom 1000*(1+1e-3*normal(0,1,77))", "set group fluid sph/rho v_rn",
+          "fix int all sph/predcorr check none", "timestep 2e-6",
+          "variable px equal mass(all)*vcm(all,x)", "variable py equal mass(all)*vcm(all,y)"});
+  L.cmd("run 0 post no");
+  const double p0x = L.var("px"), p0y = L.var("py");
+  const double pscale = L.eval("mass(all)") * std::sqrt(2.0 * L.eval("ke") / L.eval("mass(all)"));
+  ASSERT_GT(pscale, 0.0);
+  L.cmd("run 1000 post no");
+  EXPECT_NEAR(L.var("px"), p0x, 1e-12 * pscale) << coupling << " newton " << newton;
+  EXPECT_NEAR(L.var("py"), p0y, 1e-12 * pscale) << coupling << " newton " << newton;
+}
+}    // namespace
+
+TEST(Coupled, MomentumSPHType)
+{
+  momentum("sph", "on");
+}
+TEST(Coupled, MomentumSPHTypeNewtonOff)
+{
+  momentum("sph", "off");
+}
+TEST(Coupled, MomentumDEMType)
+{
+  momentum("dem 1e6 zeta 0.3", "on");
+}
+TEST(Coupled, MomentumDEMTypeNewtonOff)
+{
+  momentum("dem 1e6 zeta 0.3", "off");
+}
+
+TEST(Coupled, BadInputGivesClearErrors)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"dem 0", "contact stiffness k must be > 0"},
+      {"dem 1e6 zeta -1", "must be >= 0"},
+      {"dem 1e6 spring 1", "Unknown pair_coeff sph-dem/coupled keyword"},
+      {"dem", "expected 'I J dem k"},
+      {"sph -1", "smoothing length h must be > 0"},
+      {"sph 1 2", "expected 'I J sph [h]'"},
+  };
+  for (const auto &c : cases) {
+    auto cmds = mixed_box(c.first, "on");
+    cmds.push_back("run 0 post no");
+    const std::string err = error_of(cmds);
+    EXPECT_NE(err.find(c.second), std::string::npos) << c.first << ": got '" << err << "'";
+  }
+  auto cmds = mixed_box("sph", "on");
+  cmds[22] = "pair_coeff 2 2 sph-dem/coupled 1000 10 1.0 1e-3 virtual mass -1";
+  EXPECT_NE(error_of(cmds).find("SPH mass must be > 0"), std::string::npos);
+}
