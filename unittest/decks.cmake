@@ -111,3 +111,11 @@ add_test(NAME deck.couette_dem.newton_agree COMMAND ${SPHDEM_PYTHON} ${CMAKE_CUR
   ${CMAKE_BINARY_DIR}/decks/couette_dem_newton_on_np1/final.dump ${CMAKE_BINARY_DIR}/decks/couette_dem_newton_off_np1/final.dump)
 set_tests_properties(deck.couette_dem.newton_agree PROPERTIES LABELS "deck;coupled"
   FIXTURES_REQUIRED "couette_dem_newton_on_np1;couette_dem_newton_off_np1")
+
+# Pure shear (KAU13 sec. 3): the CI subset, 2 viscosities x 3 differential stresses at N = 20;
+# recovered viscosity within 5%, slope/mu spread < 3% across mu, R^2 > 0.99 (sweep.py --check)
+add_test(NAME deck.pure_shear.ci_grid
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/pure_shear/sweep.py --grid ci --N 20 --jobs 2
+          --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/pure_shear_ci --check)
+set_tests_properties(deck.pure_shear.ci_grid PROPERTIES LABELS "deck;coupled;pure_shear"
+  ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
