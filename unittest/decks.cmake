@@ -119,3 +119,11 @@ add_test(NAME deck.pure_shear.ci_grid
           --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/pure_shear_ci --check)
 set_tests_properties(deck.pure_shear.ci_grid PROPERTIES LABELS "deck;coupled;pure_shear"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
+
+# a fluid column on a bonded DEM plate (DEM-type coupling): no penetration, the wall carries
+# plate + fluid within 1%, interior pressure gradient within 3% of rho0 g
+sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.column_on_plate
+  ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/column_on_plate/check_column.py column.dat pressure.dump
+        --tol-load 0.01 --tol-p 0.03
+  LABELS coupled)
