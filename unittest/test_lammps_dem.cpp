@@ -329,3 +329,84 @@ TEST(DEMInput, BadInputGivesClearErrors)
     EXPECT_NE(error_of(cmds).find("periodic dimension"), std::string::npos);
   }
 }
+
+// 3D spheres: an fcc packing of touching spheres bonds 12 neighbours each; a stretched bond
+// follows eq. 11 along an arbitrary direction
+TEST(DEM3D, FccBondsAndForce)
+{
+  Lammps L;
+  const double a = 1e-3 * std::sqrt(2.0);    // fcc cell: nearest-neighbour distance 1 mm
+  L.cmds({"units si", "dimension 3", "atom_style sphere", "atom_modify map array",
+          "boundary p p p", fmt::format("lattice fcc {}", a), "region box block 0 4 0 4 0 4",
+          "create_box 1 box", "create_atoms 1 box", "set group all diameter 1e-3",
+          "set group all density 2700", "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5",
+          "compute cp all pair dem/latticebond", "run 0 post no"});
+  EXPECT_EQ(L.eval("c_cp[1]"), 6.0 * L.atom()->natoms);    // 12 bonds per atom, each shared
+  EXPECT_NEAR(L.eval("pe"), 0.0, 1e-20);    // round-off of the lattice distances (K d^2 ~ 5e-7 J)
+  // stretch one bond: move atom 1 away from its neighbours along (1,2,2)/3 by 1e-6 m; the net
+  // force on it is the sum over its 12 bonds, and the total force on all atoms vanishes
+  L.cmd("displace_atoms all move 0 0 0 units box");
+  L.cmd("group one id 1");
+  L.cmd("displace_atoms one move 3.333333333333333e-7 6.666666666666666e-7 6.666666666666666e-7 units box");
+  L.cmd("run 0 post no");
+  L.cmd("variable fx equal fcm(all,x)");
+  L.cmd("variable fy equal fcm(all,y)");
+  EXPECT_NEAR(L.var("fx"), 0.0, 1e-12);
+  EXPECT_NEAR(L.var("fy"), 0.0, 1e-12);
+  // small displacement d of one atom in an fcc lattice with springs K: restoring force
+  // F = -4 K d (sum over 12 bonds of (e.d) e = 4 d); K = k (r_i + r_j)/2 = 1e9 * 5e-4
+  const double K = 1e9 * 5e-4, d = 1e-6;
+  const int i = L.atom()->map(1);
+  const double fmag = std::sqrt(L.atom()->f[i][0] * L.atom()->f[i][0] + L.atom()->f[i][1] * L.atom()->f[i][1] +
+                                L.atom()->f[i][2] * L.atom()->f[i][2]);
+  EXPECT_NEAR(fmag, 4.0 * K * d, 1e-3 * 4.0 * K * d);
+  EXPECT_LT(L.atom()->f[i][0], 0.0);
+}
+
+TEST(DEMInput, MissingCoefficientsAndWallRestart)
+{
+  // a type pair without coefficients
+  auto cmds = two_disks();
+  cmds[7] = "create_box 2 box";
+  cmds.push_back("run 0 post no");
+  EXPECT_NE(error_of(cmds).find("All pair coeffs are not set"), std::string::npos);
+
+  // a force-controlled wall split by a restart continues from its saved position
+  const std::string file = "sphdem_wall_restart.bin";
+  auto deck = [](Lammps &L) {
+    L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
+            "boundary f f p", "comm_modify vel yes", "lattice hex 1e-3",
+            "region box block -2 10 -2 8 -0.5 0.5", "create_box 1 box",
+            "region lat block 0 8 0 5.99 -0.5 0.5", "create_atoms 1 region lat",
+            "set group all diameter 1e-3", "set group all mass 2e-3",
+            "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5", "timestep 1e-6"});
+  };
+  auto walls = [](Lammps &L) {
+    L.cmds({"fix nve all nve", "fix w all wall/dem 5e6 ylo -5e-4 yhi 1.05e-2 force 2.0 gain 1e-4"});
+  };
+  double pos_whole = 0.0, pos_split = 0.0;
+  {
+    Lammps L;
+    deck(L);
+    walls(L);
+    L.cmd("run 400 post no");
+    pos_whole = L.eval("f_w[3]");
+  }
+  {
+    Lammps L;
+    deck(L);
+    walls(L);
+    L.cmd("run 200 post no");
+    L.cmd("write_restart " + file);
+  }
+  {
+    Lammps L;
+    L.cmd("read_restart " + file);
+    walls(L);
+    L.cmd("run 200 post no");
+    pos_split = L.eval("f_w[3]");
+  }
+  std::remove(file.c_str());
+  EXPECT_NE(pos_whole, 1.05e-2);    // the servo moved the wall
+  EXPECT_NEAR(pos_split, pos_whole, 1e-15);
+}
