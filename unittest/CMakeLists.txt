@@ -37,7 +37,7 @@ endforeach()
 # deck; COMPARE checks that <file> (a sorted text dump) agrees between the rank counts to
 # 1e-10 relative.
 function(sphdem_deck_test)
-  cmake_parse_arguments(D "ALLOW_WARNINGS" "NAME;DIR;INPUT;COMPARE" "VARS;NPS;CHECK;LABELS" ${ARGN})
+  cmake_parse_arguments(D "ALLOW_WARNINGS" "NAME;DIR;INPUT;COMPARE;COMPARE_COLS" "VARS;NPS;CHECK;LABELS" ${ARGN})
   # atom_style hybrid sphere sph always warns that it has per-type and per-atom masses
   set(fail_regex "ERROR|WARNING")
   if(D_ALLOW_WARNINGS)
@@ -86,8 +86,12 @@ function(sphdem_deck_test)
     foreach(np ${D_NPS})
       list(APPEND files "${CMAKE_BINARY_DIR}/decks/${D_NAME}_np${np}/${D_COMPARE}")
     endforeach()
+    set(colarg)
+    if(D_COMPARE_COLS)
+      set(colarg --cols ${D_COMPARE_COLS})
+    endif()
     add_test(NAME deck.${D_NAME}.ranks_agree
-             COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-10 ${files})
+             COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-10 ${colarg} ${files})
     set_tests_properties(deck.${D_NAME}.ranks_agree PROPERTIES
       FIXTURES_REQUIRED "${fixtures}" LABELS "deck;mpi;${D_LABELS}")
   endif()

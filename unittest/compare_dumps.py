@@ -23,6 +23,7 @@ def atoms(path):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--rtol', type=float, default=1e-10)
+    ap.add_argument('--cols', default=None, help='comma-separated columns to compare (default: all)')
     ap.add_argument('files', nargs='+')
     a = ap.parse_args()
     cols, ref = atoms(a.files[0])
@@ -35,9 +36,15 @@ def main():
             continue
         scale = np.maximum(np.abs(ref).max(axis=0), 1e-300)
         rel = (np.abs(d - ref) / scale).max(axis=0)
+        if a.cols:
+            keep = [cols.index(c) for c in a.cols.split(',')]
+            rel = rel[keep]
+            cols_shown = [cols[k] for k in keep]
+        else:
+            cols_shown = cols
         worst = rel.max()
         print(f'{f}: largest column-relative difference {worst:.3e} '
-              + ' '.join(f'{c}={r:.1e}' for c, r in zip(cols, rel)))
+              + ' '.join(f'{c}={r:.1e}' for c, r in zip(cols_shown, rel)))
         ok &= bool(worst <= a.rtol)
     print('1 passed, 0 failed' if ok else '0 passed, 1 failed')
     sys.exit(0 if ok else 1)

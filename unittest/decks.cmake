@@ -76,7 +76,9 @@ sphdem_deck_test(NAME lattice_pwave DIR examples/lattice_pwave INPUT in.lattice_
   CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_pwave/check_pwave.py mode.dat pwave_theory.dat --tol 0.03
   LABELS dem)
 # force-controlled walls: constant and variable targets reached within 1% and held
+# (compared on positions: at the held equilibrium the velocities are round-off noise)
 sphdem_deck_test(NAME wall_servo DIR examples/wall_servo INPUT in.wall_servo COMPARE final.dump
+  COMPARE_COLS x,y
   CHECK ${SPHDEM_PYTHON} ${_ex}/wall_servo/check_servo.py servo.dat --F0 5.0 --tol 0.01
   LABELS dem)
 # a packing pulled to failure breaks the same bonds at the same steps on 1, 2 and 4 ranks,
