@@ -469,22 +469,14 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
       const double radsum = radius[i] + radius[j];
       const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radius[i], radius[j]);
       const double fpair = DEMBondLaw::bond_fpair(kij, r, r0[i][b]);
-      double fx = fpair * delx, fy = fpair * dely, fz = fpair * delz;
-      if (damp_bonds && dampstyle[itype][jtype] != DAMP_NONE) {
-        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-        if (dampstyle[itype][jtype] == DAMP_ESYS) {
-          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
-          fx -= c * vx;
-          fy -= c * vy;
-          fz -= c * vz;
-        } else {
-          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
-          const double vn = (vx * delx + vy * dely + vz * delz) / (r * r);
-          fx -= c * vn * delx;
-          fy -= c * vn * dely;
-          fz -= c * vn * delz;
-        }
+      double F[3] = {fpair * delx, fpair * dely, fpair * delz};
+      if (damp_bonds) {
+        const double xij[3] = {delx, dely, delz};
+        const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
+                                rmass[j], radsum, r, xij, vij);
       }
+      const double fx = F[0], fy = F[1], fz = F[2];
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
@@ -524,29 +516,20 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
       if (bonded && !damp) continue;
       const double r = sqrt(rsq);
       const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radi, radius[j]);
-      double fx = 0.0, fy = 0.0, fz = 0.0, evdwl = 0.0;
+      double F[3] = {0.0, 0.0, 0.0}, evdwl = 0.0;
       if (!bonded) {
         const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
-        fx = fpair * delx;
-        fy = fpair * dely;
-        fz = fpair * delz;
+        F[0] = fpair * delx;
+        F[1] = fpair * dely;
+        F[2] = fpair * delz;
         if (EVFLAG && eflag_either) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
       }
       if (damp) {
-        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-        if (ds == DAMP_ESYS) {
-          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
-          fx -= c * vx;
-          fy -= c * vy;
-          fz -= c * vz;
-        } else {
-          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
-          const double vn = (vx * delx + vy * dely + vz * delz) / rsq;
-          fx -= c * vn * delx;
-          fy -= c * vn * dely;
-          fz -= c * vn * delz;
-        }
+        const double xij[3] = {delx, dely, delz};
+        const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij, vij);
       }
+      const double fx = F[0], fy = F[1], fz = F[2];
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;

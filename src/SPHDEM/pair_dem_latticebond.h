@@ -43,6 +43,7 @@ class PairDEMLatticeBond : public Pair {
 
  protected:
   enum { R0_SUM = 0, R0_INITIAL = 1 };
+  // damping styles: SPHDEM::DEMBondLaw::DAMP_NONE, DAMP_ESYS, DAMP_RATIO
   enum { DAMP_NONE = 0, DAMP_ESYS = 1, DAMP_RATIO = 2 };
 
   // settings

@@ -351,23 +351,12 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHDEMCoupled::contact_pass()
       const double r = sqrt(rsq);
       const double kij = DEMBondLaw::kij(kc[itype][jtype], radius[i], radius[j]);
       const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
-      double fx = fpair * delx, fy = fpair * dely, fz = fpair * delz;
-      const int ds = dampstyle[itype][jtype];
-      if (ds) {
-        const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-        if (ds == 1) {
-          const double c = DEMBondLaw::esys_damp(dampc[itype][jtype], radsum, r);
-          fx -= c * vx;
-          fy -= c * vy;
-          fz -= c * vz;
-        } else {
-          const double c = DEMBondLaw::ratio_damp(dampc[itype][jtype], kij, rmass[i], rmass[j]);
-          const double vn = (vx * delx + vy * dely + vz * delz) / rsq;
-          fx -= c * vn * delx;
-          fy -= c * vn * dely;
-          fz -= c * vn * delz;
-        }
-      }
+      double F[3] = {fpair * delx, fpair * dely, fpair * delz};
+      const double xij[3] = {delx, dely, delz};
+      const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i], rmass[j],
+                              radsum, r, xij, vij);
+      const double fx = F[0], fy = F[1], fz = F[2];
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;

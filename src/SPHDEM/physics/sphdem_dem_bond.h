@@ -62,6 +62,28 @@ struct DEMBondLaw {
   {
     return 2.0 * zeta * std::sqrt(kij * mi * mj / (mi + mj));
   }
+
+  enum { DAMP_NONE = 0, DAMP_ESYS = 1, DAMP_RATIO = 2 };
+
+  // add the dashpot force on i to F (style DAMP_ESYS: value A; DAMP_RATIO: value zeta);
+  // x_ij = x_i - x_j, r = |x_ij|, v_ij = v_i - v_j
+  static inline void add_damping(double *F, int style, double value, double kij, double mi,
+                                 double mj, double radsum, double r, const double *xij,
+                                 const double *vij)
+  {
+    if (style == DAMP_ESYS) {
+      const double c = esys_damp(value, radsum, r);
+      F[0] -= c * vij[0];
+      F[1] -= c * vij[1];
+      F[2] -= c * vij[2];
+    } else if (style == DAMP_RATIO) {
+      const double c = ratio_damp(value, kij, mi, mj);
+      const double vn = (vij[0] * xij[0] + vij[1] * xij[1] + vij[2] * xij[2]) / (r * r);
+      F[0] -= c * vn * xij[0];
+      F[1] -= c * vn * xij[1];
+      F[2] -= c * vn * xij[2];
+    }
+  }
 };
 
 }    // namespace SPHDEM
