@@ -410,3 +410,18 @@ TEST(DEMInput, MissingCoefficientsAndWallRestart)
   EXPECT_NE(pos_whole, 1.05e-2);    // the servo moved the wall
   EXPECT_NEAR(pos_split, pos_whole, 1e-15);
 }
+
+// a repeated pair_style command reuses the style: its keywords start from the defaults again,
+// so 'bonds no' while a packing relaxes, then 'pair_style dem/latticebond' forms the bonds
+TEST(DEMBond, RepeatedPairStyleResetsKeywords)
+{
+  Lammps L;
+  auto cmds = two_disks("dem/latticebond bonds no");
+  L.cmds(cmds);
+  L.cmd("run 0 post no");
+  EXPECT_EQ(L.eval("c_cp[1]"), 0.0);
+  L.cmd("pair_style dem/latticebond");
+  L.cmd("pair_coeff 1 1 1e6 0.01");
+  L.cmd("run 0 post no");
+  EXPECT_EQ(L.eval("c_cp[1]"), 1.0);
+}

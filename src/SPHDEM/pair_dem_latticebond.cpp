@@ -94,6 +94,13 @@ void PairDEMLatticeBond::allocate()
 
 void PairDEMLatticeBond::settings(int narg, char **arg)
 {
+  // a repeated pair_style command reuses this instance: start from the defaults
+  r0_mode = R0_SUM;
+  tol = 0.01;
+  create_flag = 1;
+  damp_bonds = 0;
+  maxbond = 16;
+  breaklog.clear();
   int iarg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
