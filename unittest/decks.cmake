@@ -129,3 +129,8 @@ sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.colu
   CHECK ${SPHDEM_PYTHON} ${_ex}/column_on_plate/check_column.py column.dat pressure.dump
         --tol-load 0.01 --tol-p 0.03
   LABELS coupled)
+
+# the packing generator for issue 6: jammed and relaxed (isostatic coordination, balanced walls)
+sphdem_deck_test(NAME packing DIR examples/packing INPUT in.packing NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing_stats.dat
+  LABELS dem)
