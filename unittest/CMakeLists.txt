@@ -20,7 +20,7 @@ set(SPHDEM_TEST_ENV
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1")
 
-foreach(t plugin sph_pair dem coupled)
+foreach(t plugin sph_pair dem coupled fuzz)
   add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_lammps_${t} PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)
   target_include_directories(test_lammps_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")
