@@ -336,10 +336,10 @@ TEST(DEM3D, FccBondsAndForce)
 {
   Lammps L;
   const double a = 1e-3 * std::sqrt(2.0);    // fcc cell: nearest-neighbour distance 1 mm
-  L.cmds({"units si", "dimension 3", "atom_style sphere", "atom_modify map array",
-          "boundary p p p", fmt::format("lattice fcc {}", a), "region box block 0 4 0 4 0 4",
-          "create_box 1 box", "create_atoms 1 box", "set group all diameter 1e-3",
-          "set group all density 2700", "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5",
+  L.cmds({"units si", "dimension 3", "atom_style sphere", "atom_modify map array", "boundary p p p",
+          fmt::format("lattice fcc {}", a), "region box block 0 4 0 4 0 4", "create_box 1 box",
+          "create_atoms 1 box", "set group all diameter 1e-3", "set group all density 2700",
+          "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5",
           "compute cp all pair dem/latticebond", "run 0 post no"});
   EXPECT_EQ(L.eval("c_cp[1]"), 6.0 * L.atom()->natoms);    // 12 bonds per atom, each shared
   EXPECT_NEAR(L.eval("pe"), 0.0, 1e-20);    // round-off of the lattice distances (K d^2 ~ 5e-7 J)
@@ -347,7 +347,8 @@ TEST(DEM3D, FccBondsAndForce)
   // force on it is the sum over its 12 bonds, and the total force on all atoms vanishes
   L.cmd("displace_atoms all move 0 0 0 units box");
   L.cmd("group one id 1");
-  L.cmd("displace_atoms one move 3.333333333333333e-7 6.666666666666666e-7 6.666666666666666e-7 units box");
+  L.cmd("displace_atoms one move 3.333333333333333e-7 6.666666666666666e-7 6.666666666666666e-7 "
+        "units box");
   L.cmd("run 0 post no");
   L.cmd("variable fx equal fcm(all,x)");
   L.cmd("variable fy equal fcm(all,y)");
@@ -357,8 +358,9 @@ TEST(DEM3D, FccBondsAndForce)
   // F = -4 K d (sum over 12 bonds of (e.d) e = 4 d); K = k (r_i + r_j)/2 = 1e9 * 5e-4
   const double K = 1e9 * 5e-4, d = 1e-6;
   const int i = L.atom()->map(1);
-  const double fmag = std::sqrt(L.atom()->f[i][0] * L.atom()->f[i][0] + L.atom()->f[i][1] * L.atom()->f[i][1] +
-                                L.atom()->f[i][2] * L.atom()->f[i][2]);
+  const double fmag =
+      std::sqrt(L.atom()->f[i][0] * L.atom()->f[i][0] + L.atom()->f[i][1] * L.atom()->f[i][1] +
+                L.atom()->f[i][2] * L.atom()->f[i][2]);
   EXPECT_NEAR(fmag, 4.0 * K * d, 1e-3 * 4.0 * K * d);
   EXPECT_LT(L.atom()->f[i][0], 0.0);
 }
@@ -378,8 +380,8 @@ TEST(DEMInput, MissingCoefficientsAndWallRestart)
             "boundary f f p", "comm_modify vel yes", "lattice hex 1e-3",
             "region box block -2 10 -2 8 -0.5 0.5", "create_box 1 box",
             "region lat block 0 8 0 5.99 -0.5 0.5", "create_atoms 1 region lat",
-            "set group all diameter 1e-3", "set group all mass 2e-3",
-            "pair_style dem/latticebond", "pair_coeff 1 1 1e9 0.5", "timestep 1e-6"});
+            "set group all diameter 1e-3", "set group all mass 2e-3", "pair_style dem/latticebond",
+            "pair_coeff 1 1 1e9 0.5", "timestep 1e-6"});
   };
   auto walls = [](Lammps &L) {
     L.cmds({"fix nve all nve", "fix w all wall/dem 5e6 ylo -5e-4 yhi 1.05e-2 force 2.0 gain 1e-4"});

@@ -16,9 +16,9 @@ using SPHDEMTest::Lammps;
 
 namespace {
 
-const std::vector<std::string> NUMBERS = {"0", "1", "-1", "7", "1000", "1e-3", "-1e-3", "1e300", "-1e300",
-                                          "nan", "inf", "-inf", "0.5", "2", "3", "1e9", "*", "1*2",
-                                          "2*", "*1", "abc", "", "v_x", "yes", "no"};
+const std::vector<std::string> NUMBERS = {
+    "0", "1", "-1",  "7", "1000", "1e-3", "-1e-3", "1e300", "-1e300", "nan", "inf", "-inf", "0.5",
+    "2", "3", "1e9", "*", "1*2",  "2*",   "*1",    "abc",   "",       "v_x", "yes", "no"};
 
 std::string pick(std::mt19937 &rng, const std::vector<std::string> &v)
 {
@@ -37,13 +37,24 @@ std::string args(std::mt19937 &rng, const std::vector<std::string> &words, int m
 }
 
 // a small mixed box: fluid 1 and DEM 2, everything a style may ask for
-const std::vector<std::string> BASE = {
-    "units si", "dimension 2", "atom_style hybrid sphere sph", "atom_modify map array",
-    "boundary f f p", "comm_modify vel yes", "region box block 0 8e-3 0 8e-3 -5e-4 5e-4",
-    "create_box 2 box", "lattice sq 1e-3 origin 0.5 0.5 0", "create_atoms 1 box",
-    "region blk block 3e-3 5e-3 3e-3 5e-3 INF INF units box", "set region blk type 2",
-    "set group all diameter 1e-3", "set group all mass 1e-3", "set group all sph/rho 1000",
-    "group fluid type 1", "group dem type 2", "variable x equal 1.0"};
+const std::vector<std::string> BASE = {"units si",
+                                       "dimension 2",
+                                       "atom_style hybrid sphere sph",
+                                       "atom_modify map array",
+                                       "boundary f f p",
+                                       "comm_modify vel yes",
+                                       "region box block 0 8e-3 0 8e-3 -5e-4 5e-4",
+                                       "create_box 2 box",
+                                       "lattice sq 1e-3 origin 0.5 0.5 0",
+                                       "create_atoms 1 box",
+                                       "region blk block 3e-3 5e-3 3e-3 5e-3 INF INF units box",
+                                       "set region blk type 2",
+                                       "set group all diameter 1e-3",
+                                       "set group all mass 1e-3",
+                                       "set group all sph/rho 1000",
+                                       "group fluid type 1",
+                                       "group dem type 2",
+                                       "variable x equal 1.0"};
 
 // run one case: "" if it ran, else the LAMMPS error text (a crash ends the test binary)
 std::string outcome(const std::vector<std::string> &extra)
@@ -87,8 +98,9 @@ void fuzz(const std::string &what, int ncases, unsigned seed,
 
 TEST(Fuzz, PairSPHQuinticViscous)
 {
-  const std::vector<std::string> kw = {"viscosity", "full", "morris", "trace", "stabilize", "boundary",
-                                       "adami", "paper", "fluid", "dem", "gravity", "repulsion", "gamma"};
+  const std::vector<std::string> kw = {"viscosity", "full",      "morris", "trace", "stabilize",
+                                       "boundary",  "adami",     "paper",  "fluid", "dem",
+                                       "gravity",   "repulsion", "gamma"};
   fuzz("sph/quintic/viscous", 500, 101, [&](std::mt19937 &rng) {
     // a valid material line, then a random one half the time
     std::vector<std::string> c = {"pair_style sph/quintic/viscous" + args(rng, kw, 6),
@@ -100,8 +112,9 @@ TEST(Fuzz, PairSPHQuinticViscous)
 
 TEST(Fuzz, PairDEMLatticeBond)
 {
-  const std::vector<std::string> kw = {"r0", "sum", "initial", "tolerance", "bonds", "damp_bonds",
-                                       "maxbond", "breaklog", "damp", "zeta", "bond"};
+  const std::vector<std::string> kw = {"r0",    "sum",        "initial", "tolerance",
+                                       "bonds", "damp_bonds", "maxbond", "breaklog",
+                                       "damp",  "zeta",       "bond"};
   fuzz("dem/latticebond", 500, 202, [&](std::mt19937 &rng) {
     std::vector<std::string> c = {"pair_style dem/latticebond" + args(rng, kw, 6),
                                   "pair_coeff * * 1e6 0.1"};
@@ -112,8 +125,9 @@ TEST(Fuzz, PairDEMLatticeBond)
 
 TEST(Fuzz, PairSPHDEMCoupled)
 {
-  const std::vector<std::string> kw = {"sph", "dem", "virtual", "mass", "damp", "zeta", "gamma",
-                                       "boundary", "adami", "dem", "viscosity", "morris"};
+  const std::vector<std::string> kw = {"sph",   "dem",  "virtual",   "mass",
+                                       "damp",  "zeta", "gamma",     "boundary",
+                                       "adami", "dem",  "viscosity", "morris"};
   fuzz("sph-dem/coupled", 500, 303, [&](std::mt19937 &rng) {
     std::vector<std::string> c = {"pair_style sph-dem/coupled" + args(rng, kw, 5),
                                   "pair_coeff * * 1000 10 1 1e-3"};
@@ -126,15 +140,16 @@ TEST(Fuzz, FixSPHPredCorr)
 {
   const std::vector<std::string> kw = {"move", "check", "warn", "error", "none", "yes", "no"};
   fuzz("sph/predcorr", 400, 404, [&](std::mt19937 &rng) {
-    return std::vector<std::string>{"pair_style sph/quintic/viscous", "pair_coeff * * 1000 10 1 1e-3",
+    return std::vector<std::string>{"pair_style sph/quintic/viscous",
+                                    "pair_coeff * * 1000 10 1 1e-3",
                                     "fix f all sph/predcorr" + args(rng, kw, 6)};
   });
 }
 
 TEST(Fuzz, FixWallDEM)
 {
-  const std::vector<std::string> kw = {"xlo", "xhi", "ylo", "yhi", "zlo", "velocity", "ramp",
-                                       "force", "gain", "vmax", "v_x", "v_nothere"};
+  const std::vector<std::string> kw = {"xlo",  "xhi",   "ylo",  "yhi",  "zlo", "velocity",
+                                       "ramp", "force", "gain", "vmax", "v_x", "v_nothere"};
   fuzz("wall/dem", 600, 505, [&](std::mt19937 &rng) {
     return std::vector<std::string>{"pair_style dem/latticebond", "pair_coeff * * 1e6 0.1",
                                     "fix w all wall/dem" + args(rng, kw, 10)};

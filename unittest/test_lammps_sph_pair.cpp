@@ -367,3 +367,44 @@ TEST(SPHPair, BoundaryRepulsionForce)
     EXPECT_EQ(f[ifl][1], 0.0);
   }
 }
+
+// the runtime guard stops an unstable run with the atom, step and quantity, before the state
+// turns non-finite; a stable run passes it
+TEST(SPHGuard, CatchesAnUnstableRunAndPassesAStableOne)
+{
+  for (double dt : {2.0e-5, 5.0e-4}) {    // viscous limit 1.25e-4 s
+    Lammps L;
+    L.cmds(lattice_2d(12, "p p p"));
+    // ~0.04 m/s against c0 = 10 m/s: density stays within 1e-3 of rho0 while stable
+    L.cmds({"velocity all create 1.0e17 87287 dist gaussian mom yes",
+            "fix int all sph/predcorr check none", "fix g all stability/guard 1 density 0.05",
+            fmt::format("timestep {}", dt)});
+    std::string err;
+    try {
+      L.cmd("run 2000 post no");
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      err = e.what();
+    }
+    if (dt < 1.25e-4) {
+      EXPECT_EQ(err, "");
+    } else {
+      EXPECT_NE(err.find("Fix stability/guard: atom"), std::string::npos) << err;
+      EXPECT_NE(err.find("at step"), std::string::npos) << err;
+      // caught while every position, velocity and density is still finite
+      bool finite = true;
+      for (int i = 0; i < L.atom()->nlocal; i++)
+        finite &= std::isfinite(L.atom()->x[i][0]) && std::isfinite(L.atom()->v[i][0]) &&
+            std::isfinite(L.atom()->rho[i]);
+      EXPECT_TRUE(finite);
+    }
+  }
+  // bad arguments
+  auto cmds = lattice_2d(4, "p p p");
+  cmds.push_back("fix g all stability/guard 0");
+  EXPECT_NE(error_of(cmds).find("N must be >= 1"), std::string::npos);
+  cmds.back() = "fix g all stability/guard 1 density -1";
+  EXPECT_NE(error_of(cmds).find("density ratio must be > 0"), std::string::npos);
+  cmds.back() = "fix g all stability/guard 1 region nothere";
+  cmds.push_back("run 0 post no");
+  EXPECT_NE(error_of(cmds).find("region nothere does not exist"), std::string::npos);
+}

@@ -6,7 +6,8 @@ set(SPHDEM_STYLE_SOURCES
   pair_dem_latticebond.cpp
   fix_dem_bondstore.cpp
   fix_wall_dem.cpp
-  pair_sph_dem_coupled.cpp)
+  pair_sph_dem_coupled.cpp
+  fix_stability_guard.cpp)
 
 add_library(sphdemplugin MODULE sphdem_plugin.cpp ${SPHDEM_STYLE_SOURCES})
 target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -534,7 +534,8 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
       if (damp) {
         const double xij[3] = {delx, dely, delz};
         const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-        DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij, vij);
+        DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij,
+                                vij);
       }
       const double fx = F[0], fy = F[1], fz = F[2];
       f[i][0] += fx;

@@ -354,8 +354,8 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHDEMCoupled::contact_pass()
       double F[3] = {fpair * delx, fpair * dely, fpair * delz};
       const double xij[3] = {delx, dely, delz};
       const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i], rmass[j],
-                              radsum, r, xij, vij);
+      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
+                              rmass[j], radsum, r, xij, vij);
       const double fx = F[0], fy = F[1], fz = F[2];
       f[i][0] += fx;
       f[i][1] += fy;

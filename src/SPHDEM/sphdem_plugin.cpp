@@ -9,6 +9,7 @@
 
 #include "fix_dem_bondstore.h"
 #include "fix_sph_predcorr.h"
+#include "fix_stability_guard.h"
 #include "fix_wall_dem.h"
 #include "pair_dem_latticebond.h"
 #include "pair_sph_dem_coupled.h"
@@ -32,6 +33,10 @@ Pair *sph_dem_coupled_creator(LAMMPS *lmp)
 Pair *dem_latticebond_creator(LAMMPS *lmp)
 {
   return new PairDEMLatticeBond(lmp);
+}
+Fix *stability_guard_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixStabilityGuard(lmp, argc, argv);
 }
 Fix *wall_dem_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -79,6 +84,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/dem";
   plugin.info = "SPHDEM planar elastic walls, displacement or force controlled (KAU13 eq. 18)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_dem_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "stability/guard";
+  plugin.info = "SPHDEM runtime guard: stop on non-finite state, density drift or escape";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &stability_guard_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
