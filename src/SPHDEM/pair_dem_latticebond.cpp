@@ -551,14 +551,6 @@ template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
   }
 }
 
-bigint PairDEMLatticeBond::intact_bonds()
-{
-  bigint local = 0, total = 0;
-  for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
-  MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  return total / 2;
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairDEMLatticeBond::write_restart(FILE *fp)

@@ -39,7 +39,6 @@ class PairDEMLatticeBond : public Pair {
   void *extract_peratom(const char *, int &) override;
   double memory_usage() override;
 
-  bigint intact_bonds();    // global count (collective)
 
  protected:
   enum { R0_SUM = 0, R0_INITIAL = 1 };
