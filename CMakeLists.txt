@@ -72,3 +72,33 @@ if(CLANG_FORMAT)
     COMMAND ${CLANG_FORMAT} -i --style=file:${LAMMPS_SOURCE_DIR}/src/.clang-format ${_fmt_files}
     COMMENT "clang-format with LAMMPS's .clang-format")
 endif()
+
+# --- install: cmake --install build --prefix PREFIX ------------------------------------------
+# PREFIX/bin/lmp-sphdem (LAMMPS with the plugin autoloaded), PREFIX/lib (liblammps, the plugin
+# in lib/sphdem/plugins), PREFIX/share/sphdem/{doc,potentials,examples}, PREFIX/bin/sphdem-env.sh
+include(GNUInstallDirs)
+install(TARGETS sphdemplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/sphdem/plugins)
+file(GLOB _lammps_libs "${LAMMPS_BINARY_DIR}/liblammps.so*")
+install(FILES ${_lammps_libs} DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(PROGRAMS "${LAMMPS_EXECUTABLE}" DESTINATION ${CMAKE_INSTALL_LIBDIR}/sphdem RENAME lmp)
+install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphdem/doc)
+install(DIRECTORY potentials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphdem/potentials)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sphdem/examples)
+install(DIRECTORY "${SPHDEM_PYTHON_DIR}/lammps" DESTINATION ${CMAKE_INSTALL_LIBDIR}/sphdem/python
+        PATTERN "liblammps.so" EXCLUDE)
+install(CODE "
+  set(p \"\${CMAKE_INSTALL_PREFIX}\")
+  file(WRITE \"\${p}/${CMAKE_INSTALL_BINDIR}/sphdem-env.sh\"
+\"# SPHDEM run-time environment (installed). Source it: . \${p}/${CMAKE_INSTALL_BINDIR}/sphdem-env.sh
+export LAMMPS_PLUGIN_PATH=\\\"\${p}/${CMAKE_INSTALL_LIBDIR}/sphdem/plugins\\\${LAMMPS_PLUGIN_PATH:+:\\\$LAMMPS_PLUGIN_PATH}\\\"
+export LD_LIBRARY_PATH=\\\"\${p}/${CMAKE_INSTALL_LIBDIR}\\\${LD_LIBRARY_PATH:+:\\\$LD_LIBRARY_PATH}\\\"
+export PYTHONPATH=\\\"\${p}/${CMAKE_INSTALL_LIBDIR}/sphdem/python\\\${PYTHONPATH:+:\\\$PYTHONPATH}\\\"
+export LAMMPS_POTENTIALS=\\\"\${p}/${CMAKE_INSTALL_DATADIR}/sphdem/potentials\\\"
+\")
+  file(WRITE \"\${p}/${CMAKE_INSTALL_BINDIR}/lmp-sphdem\"
+\"#!/bin/sh
+. \${p}/${CMAKE_INSTALL_BINDIR}/sphdem-env.sh
+exec \${p}/${CMAKE_INSTALL_LIBDIR}/sphdem/lmp \\\"\\\$@\\\"
+\")
+  file(CHMOD \"\${p}/${CMAKE_INSTALL_BINDIR}/lmp-sphdem\" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+")

@@ -106,3 +106,8 @@ set_tests_properties(python.module PROPERTIES LABELS "python"
 add_test(NAME python.predcorr_order COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_predcorr_order.py)
 set_tests_properties(python.predcorr_order PROPERTIES LABELS "python;sph"
   ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${SPHDEM_PYTHON_DIR}")
+
+# --- cmake --install ---------------------------------------------------------------------------
+add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install.prefix PROPERTIES LABELS "install"
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

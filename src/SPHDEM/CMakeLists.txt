@@ -17,7 +17,10 @@ target_compile_options(sphdemplugin PRIVATE -Wall -Wextra)
 set_target_properties(sphdemplugin PROPERTIES
   PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugins"
-  LINK_FLAGS "-rdynamic")
+  LINK_FLAGS "-rdynamic"
+  # one RPATH for the build and the installed copy (the MPI library directory)
+  BUILD_WITH_INSTALL_RPATH TRUE
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 
 # header-only physics, for unit tests that need no LAMMPS
 add_library(sphdem_physics INTERFACE)
