@@ -11,7 +11,7 @@ echo "installed lmp-sphdem lists $styles SPHDEM styles"
 work=$(mktemp -d)
 cd "$work"
 "$prefix/bin/lmp-sphdem" -in "$prefix/share/sphdem/examples/taylor_green/in.taylor_green" \
-    -var N 16 -var tend 2e-4 -log none -screen none
+    -var N 16 -var tend 1e-2 -log none -screen none
 ok=0
 [ "$styles" -ge 6 ] && [ -s ke.dat ] && [ -d "$prefix/share/sphdem/doc" ] && \
   [ -f "$prefix/share/sphdem/potentials/rock_lattice.dem" ] && ok=1
