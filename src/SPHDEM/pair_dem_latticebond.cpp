@@ -341,10 +341,7 @@ bool PairDEMLatticeBond::break_bonds()
         b++;
         continue;
       }
-      int j = atom->map(t);
-      if (j < 0)
-        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
-      j = domain->closest_image(i, j);
+      const int j = bpart[i][b];    // closest image, cached at reneighboring
       const double delx = x[j][0] - x[i][0], dely = x[j][1] - x[i][1], delz = x[j][2] - x[i][2];
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       if (DEMBondLaw::broken(r, store->r0[i][b], epsb[type[i]][type[j]])) {
