@@ -165,6 +165,38 @@ TEST(DEMLattice, ConservesMomentumAndEnergy)
   EXPECT_NEAR(L.var("etot"), e0, 1e-4 * std::fabs(e0));
 }
 
+// bondlog: every bond of a periodic hex lattice once (id_low < id_high, sorted), 6 per atom,
+// with r0 = the lattice spacing
+TEST(DEMBond, BondlogListsEveryBondOnce)
+{
+  Lammps L;
+  L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
+          "boundary p p p", "lattice hex 1e-3", "region box block 0 6 0 4 -0.5 0.5",
+          "create_box 1 box", "create_atoms 1 box", "set group all diameter 1e-3",
+          "set group all mass 2e-3", "pair_style dem/latticebond bondlog dem_test_bonds.txt",
+          "pair_coeff 1 1 1e9 0.5", "run 0 post no"});
+  const int natoms = (int) L.atom()->natoms;
+  std::ifstream in("dem_test_bonds.txt");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("# bonds of pair dem/latticebond", 0), 0u);
+  std::vector<int> count(natoms + 1, 0);
+  long lo = 0, hi = 0, plo = -1, phi = -1, lines = 0;
+  double r0 = 0.0;
+  while (in >> lo >> hi >> r0) {
+    lines++;
+    EXPECT_LT(lo, hi);
+    EXPECT_TRUE(lo > plo || (lo == plo && hi > phi));    // sorted, no duplicates
+    plo = lo;
+    phi = hi;
+    EXPECT_NEAR(r0, 1e-3, 1e-12);
+    count[lo]++;
+    count[hi]++;
+  }
+  EXPECT_EQ(lines, 3 * natoms);
+  for (int i = 1; i <= natoms; i++) EXPECT_EQ(count[i], 6) << "atom " << i;
+}
+
 // a run split by a restart, with bonds already broken, matches the unbroken run. Undamped: a
 // velocity-dependent force (the dashpot) at the restart's setup sees full-step velocities where
 // the unbroken run saw half-step ones (velocity Verlet in LAMMPS; GRANULAR has the same), which

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using SPHDEM::DEMBondLaw;
@@ -90,6 +91,7 @@ void PairDEMLatticeBond::allocate()
 /* ----------------------------------------------------------------------
    pair_style dem/latticebond [r0 sum|initial] [tolerance t] [bonds yes|no]
                               [damp_bonds yes|no] [maxbond N] [breaklog file]
+                              [bondlog file]
 ------------------------------------------------------------------------- */
 
 void PairDEMLatticeBond::settings(int narg, char **arg)
@@ -101,6 +103,7 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   damp_bonds = 0;
   maxbond = 16;
   breaklog.clear();
+  bondlog.clear();
   int iarg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
@@ -129,6 +132,8 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
                    maxbond);
     } else if (strcmp(arg[iarg], "breaklog") == 0) {
       breaklog = arg[iarg + 1];
+    } else if (strcmp(arg[iarg], "bondlog") == 0) {
+      bondlog = arg[iarg + 1];
     } else {
       error->all(FLERR, iarg, "Unknown pair_style dem/latticebond keyword {}", arg[iarg]);
     }
@@ -316,9 +321,53 @@ void PairDEMLatticeBond::create_bonds()
   MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (ends % 2)
     error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
+  if (!bondlog.empty()) write_bondlog();
   if (comm->me == 0)
     utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", ends / 2,
                    atom->natoms ? (double) ends / atom->natoms : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   bondlog: every bond formed, once, as "id_low id_high r0", gathered on rank 0 and sorted, so
+   that the file does not depend on the number of ranks; with the breaklog it gives the intact
+   bonds at any step (the analysis of fragments and boudins)
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::write_bondlog()
+{
+  std::vector<double> mine;    // (id_low, id_high, r0) triples; tags are exact in a double
+  tagint *tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < store->nbond[i]; m++)
+      if (tag[i] < store->partner[i][m]) {
+        mine.push_back((double) tag[i]);
+        mine.push_back((double) store->partner[i][m]);
+        mine.push_back(store->r0[i][m]);
+      }
+  int n = (int) mine.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs[nprocs - 1] + counts[nprocs - 1]);
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              world);
+  if (comm->me != 0) return;
+  std::vector<size_t> order(all.size() / 3);
+  for (size_t k = 0; k < order.size(); k++) order[k] = k;
+  std::sort(order.begin(), order.end(), [&all](size_t a, size_t b) {
+    return all[3 * a] < all[3 * b] || (all[3 * a] == all[3 * b] && all[3 * a + 1] < all[3 * b + 1]);
+  });
+  FILE *fp = fopen(bondlog.c_str(), "w");
+  if (!fp) error->one(FLERR, "Pair dem/latticebond cannot open bondlog file {}", bondlog);
+  fmt::print(fp, "# bonds of pair dem/latticebond formed at step {}: id_low id_high r0\n",
+             update->ntimestep);
+  for (size_t k : order)
+    fmt::print(fp, "{} {} {:.10g}\n", (tagint) all[3 * k], (tagint) all[3 * k + 1],
+               all[3 * k + 2]);
+  fclose(fp);
 }
 
 /* ----------------------------------------------------------------------

@@ -51,7 +51,7 @@ class PairDEMLatticeBond : public Pair {
   int create_flag;    // form bonds at the first setup
   int damp_bonds;     // damp every intact bond, not only touching pairs
   int maxbond;
-  std::string breaklog;
+  std::string breaklog, bondlog;
   FILE *fplog;
 
   // per type pair
@@ -67,6 +67,7 @@ class PairDEMLatticeBond : public Pair {
 
   void allocate();
   void create_bonds();
+  void write_bondlog();
   bool break_bonds();
   void map_partners();
   template <int EVFLAG, int NEWTON_PAIR> void eval();
