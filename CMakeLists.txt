@@ -59,6 +59,9 @@ if(SPHDEM_BUILD_TESTS)
   add_subdirectory(unittest)
 endif()
 
+# --- documentation: the HTML manual (target doc, ctest doc.html) -------------------------------
+include(${CMAKE_SOURCE_DIR}/doc/doc.cmake)
+
 message(STATUS "SPHDEM: LAMMPS ${SPHDEM_LAMMPS_VERSION} from ${LAMMPS_SOURCE_DIR}")
 message(STATUS "SPHDEM: run LAMMPS with the plugin as ${CMAKE_BINARY_DIR}/lmp, "
                "or 'source ${CMAKE_BINARY_DIR}/env.sh' for Python and mpirun")

@@ -17,7 +17,7 @@ what=${1:-test}
 
 # Debian packages: the build, MPI, GoogleTest, LAPACK (RHEO), Python analysis, download tools
 packages=(cmake g++ make libopenmpi-dev openmpi-bin libgtest-dev liblapack-dev libblas-dev
-          python3 python3-numpy python3-matplotlib curl ca-certificates gzip tar)
+          python3 python3-numpy python3-matplotlib python3-sphinx curl ca-certificates gzip tar)
 case " ${CMAKE_ARGS:-} " in *SPHDEM_WITH_FFTW=ON*|*SPHDEM_WITH_FFTW=on*) packages+=(libfftw3-dev) ;; esac
 
 deps() {
