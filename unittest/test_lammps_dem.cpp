@@ -459,3 +459,30 @@ TEST(DEMBond, RepeatedPairStyleResetsKeywords)
   L.cmd("run 0 post no");
   EXPECT_EQ(L.eval("c_cp[1]"), 1.0);
 }
+
+// a repeated pair_style with another breaklog name writes the breaks to the new file
+TEST(DEMBond, RepeatedPairStyleSwitchesBreaklog)
+{
+  Lammps L;
+  L.cmds(two_disks("dem/latticebond breaklog dem_test_log_a.txt"));
+  L.cmd("timestep 1.1e-6");
+  L.cmd("run 0 post no");
+  L.cmd("pair_style dem/latticebond breaklog dem_test_log_b.txt");
+  L.cmd("pair_coeff 1 1 1e6 0.01");
+  L.cmds({"group right id 2", "group left id 1", "fix mv right move linear 1e-3 0 0 units box",
+          "fix mvl left move linear -1e-3 0 0 units box"});
+  L.cmd("run 4600 post no");
+  ASSERT_EQ(L.eval("c_cp[2]"), 1.0);
+  auto records = [](const char *name) {
+    std::ifstream in(name);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') n++;
+    return n;
+  };
+  EXPECT_EQ(records("dem_test_log_a.txt"), 0);
+  EXPECT_EQ(records("dem_test_log_b.txt"), 1);
+  std::remove("dem_test_log_a.txt");
+  std::remove("dem_test_log_b.txt");
+}

@@ -102,6 +102,7 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   create_flag = 1;
   damp_bonds = 0;
   maxbond = 16;
+  const std::string oldlog = breaklog;
   breaklog.clear();
   bondlog.clear();
   int iarg = 0;
@@ -138,6 +139,11 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
       error->all(FLERR, iarg, "Unknown pair_style dem/latticebond keyword {}", arg[iarg]);
     }
     iarg += 2;
+  }
+  // a new (or no) break log: close the old file; init_style() opens the new one
+  if (fplog && breaklog != oldlog) {
+    fclose(fplog);
+    fplog = nullptr;
   }
 }
 

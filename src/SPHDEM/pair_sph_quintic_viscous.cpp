@@ -288,7 +288,7 @@ void PairSPHQuinticViscous::init_style()
     rep_groupbit = group->bitmask[igroup];
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++)
-        if (setflag[i][j] && repulsion.r0 > 3.0 * hcoeff[i][j])
+        if (setflag[i][j] && hcoeff[i][j] > 0.0 && repulsion.r0 > 3.0 * hcoeff[i][j])
           error->all(FLERR,
                      "Pair sph/quintic/viscous repulsion r0 {} exceeds the pair cutoff 3h = {} of "
                      "types {} {}",
