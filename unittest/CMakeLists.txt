@@ -111,3 +111,12 @@ set_tests_properties(python.predcorr_order PROPERTIES LABELS "python;sph"
 add_test(NAME install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install.prefix PROPERTIES LABELS "install"
   ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# --- the application decks (boudinage, hydrofracture): reduced sweeps with their trend checks --
+include(${CMAKE_CURRENT_SOURCE_DIR}/applications.cmake)
+
+# --- the in-tree (regular LAMMPS package) build mode: configure + compile our sources -----------
+include(${CMAKE_CURRENT_SOURCE_DIR}/intree.cmake)
+
+# --- the Python analysis package and the tutorials ---------------------------------------------
+include(${CMAKE_SOURCE_DIR}/python/tests.cmake)

@@ -1,0 +1,12 @@
+# The application decks of issue 6 (KAU13 sec. 4-5) as reduced sweeps that assert the trends.
+# Included from unittest/CMakeLists.txt. Each runs three viscosities, two LAMMPS processes at a
+# time, and takes about 1-2 minutes on 2 cores (measured in the example READMEs).
+set(_ex ${CMAKE_SOURCE_DIR}/examples)
+
+# boudinage: the boudin count does not decrease with the matrix viscosity (0.5, 2, 10 Pa s) and
+# grows from the smallest to the largest; d ln n / d ln mu is printed
+add_test(NAME deck.boudinage.reduced
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/boudinage/sweep.py --mus 0.5,2,10 --nl 5 --aspect 8 --jobs 2
+          --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/boudinage_reduced --check)
+set_tests_properties(deck.boudinage.reduced PROPERTIES LABELS "deck;coupled;boudinage"
+  ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
