@@ -67,10 +67,16 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = move_flag;
   restart_global = 1;
   restart_peratom = 1;
+  // global vector (see compute_vector): the time-step limits are intensive; fluid mass and
+  // kinetic energy are extensive (as compute ke), so thermo_modify norm yes divides them by N
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = NOUTPUT;
   global_freq = 1;
-  extvector = 0;
+  extvector = -1;
+  extlist = new int[NOUTPUT];
+  for (int k = 0; k < NOUTPUT; k++) extlist[k] = 0;
+  extlist[NLIMITS + 0] = 1;
+  extlist[NLIMITS + 1] = 1;
   for (double &l : limits) l = 0.0;
 
   FixSPHPredCorr::grow_arrays(atom->nmax);
@@ -85,6 +91,7 @@ FixSPHPredCorr::~FixSPHPredCorr()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(state);
+  delete[] extlist;
 }
 
 int FixSPHPredCorr::setmask()
@@ -99,12 +106,19 @@ void FixSPHPredCorr::init()
   dtv = update->dt;
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix sph/predcorr does not support run_style respa");
-  sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
-  if (!sph) sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
+  sph = find_sph_pair();
   if (!sph)
     error->all(FLERR,
                "Fix sph/predcorr needs pair_style sph/quintic/viscous or sph-dem/coupled "
                "(alone or in a hybrid)");
+}
+
+// the SPH pair style (alone or in a hybrid), or null
+PairSPHQuinticViscous *FixSPHPredCorr::find_sph_pair() const
+{
+  auto *p = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
+  if (!p) p = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
+  return p;
 }
 
 void FixSPHPredCorr::reset_dt()
@@ -248,9 +262,68 @@ void FixSPHPredCorr::check_timestep()
   }
 }
 
+/* ----------------------------------------------------------------------
+   global vector, n from 0: 0-4 the time-step limits of the last setup (check_timestep);
+   5-8 the current state of the group, computed only when asked (no per-step cost)
+------------------------------------------------------------------------- */
+
 double FixSPHPredCorr::compute_vector(int n)
 {
-  return limits[n];
+  if (n < NLIMITS) return limits[n];
+  return group_state(n - NLIMITS);
+}
+
+/* ----------------------------------------------------------------------
+   one quantity over the atoms of the group, reduced over all ranks:
+   0 mass, 1 kinetic energy 1/2 m v^2 (as compute ke), 2 largest |rho/rho0 - 1| (rho0 of the
+   atom's type from the pair style; types without an SPH material are skipped),
+   3 largest speed |v|
+------------------------------------------------------------------------- */
+
+double FixSPHPredCorr::group_state(int which)
+{
+  double **v = atom->v;
+  double *rho = atom->rho;
+  double *rmass = atom->rmass;
+  double *mass = atom->mass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // the pair style is looked up anew: the deck may have redefined it since the last run, and
+  // before the first run there is none yet or it has no coefficients (then no density error)
+  const PairSPHQuinticViscous *pair = nullptr;
+  if (which == 2) {
+    pair = find_sph_pair();
+    if (pair && !pair->allocated) pair = nullptr;
+  }
+
+  double local = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    switch (which) {
+      case 0:
+        local += m;
+        break;
+      case 1:
+        local += m * v2;
+        break;
+      case 2:
+        if (pair && pair->h_of(type[i], type[i]) > 0.0)
+          local = MAX(local, fabs(rho[i] * pair->eos_of(type[i]).rho0inv - 1.0));
+        break;
+      default:
+        local = MAX(local, v2);
+        break;
+    }
+  }
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, which < 2 ? MPI_SUM : MPI_MAX, world);
+  if (which == 1) return 0.5 * force->mvv2e * global;
+  if (which == 3) return sqrt(global);
+  return global;
 }
 
 /* ---------------------------------------------------------------------- */

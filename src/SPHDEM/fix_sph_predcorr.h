@@ -50,9 +50,15 @@ class FixSPHPredCorr : public Fix {
   int prev_valid;    // the stored rates of the previous step are valid
   double **state;
   class PairSPHQuinticViscous *sph;
-  double limits[5];    // cfl, viscous, force, min, dt
+  // global vector: 1-5 the time-step limits (stored at setup), 6-9 the fluid state (computed
+  // on request: mass, kinetic energy, largest |rho/rho0 - 1|, largest speed)
+  static constexpr int NLIMITS = 5;
+  static constexpr int NOUTPUT = 9;
+  double limits[NLIMITS];    // cfl, viscous, force, min, dt
 
   void check_timestep();
+  double group_state(int);
+  class PairSPHQuinticViscous *find_sph_pair() const;
   void store_rates();
 };
 
