@@ -4,6 +4,9 @@
 #   decks      example decks through build/lmp, on 1 and 2 MPI ranks
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# -DSPHDEM_SANITIZE=ON: the test programs with ASan + UBSan too (cmake/SPHDEMSanitize.cmake)
+include(${CMAKE_SOURCE_DIR}/cmake/SPHDEMSanitize.cmake)
+sphdem_sanitize_directory()
 
 # --- pure physics -----------------------------------------------------------------------------
 foreach(t kernel_quintic sph_operators)
@@ -18,7 +21,8 @@ set(SPHDEM_TEST_ENV
   "LD_LIBRARY_PATH=${LAMMPS_BINARY_DIR}"
   "OMP_NUM_THREADS=1"
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  "OMPI_MCA_rmaps_base_oversubscribe=1")
+  "OMPI_MCA_rmaps_base_oversubscribe=1"
+  ${SPHDEM_SANITIZE_ENV})
 
 foreach(t plugin sph_pair dem coupled fuzz)
   add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
@@ -120,3 +124,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/intree.cmake)
 
 # --- the Python analysis package and the tutorials ---------------------------------------------
 include(${CMAKE_SOURCE_DIR}/python/tests.cmake)
+
+# --- robustness (issue 8): restarts, rank counts, load balance, data files, sanitizers ---------
+include(${CMAKE_CURRENT_SOURCE_DIR}/robustness.cmake)
+
+# --- issue 9: global outputs of fix sph/predcorr, the OVITO example, Getting started ----------
+include(${CMAKE_CURRENT_SOURCE_DIR}/getting_started.cmake)
+
+# --- issue 8: the stability map and the long runs (quick versions) ----------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/stability.cmake)

@@ -14,6 +14,13 @@ target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                                 "${LAMMPS_HEADER_DIR}/OPENMP")
 target_link_libraries(sphdemplugin PRIVATE lammps)
 target_compile_options(sphdemplugin PRIVATE -Wall -Wextra)
+# -DSPHDEM_SANITIZE=ON: AddressSanitizer + UBSan (cmake/SPHDEMSanitize.cmake)
+include(${CMAKE_SOURCE_DIR}/cmake/SPHDEMSanitize.cmake)
+if(SPHDEM_SANITIZE)
+  target_compile_options(sphdemplugin PRIVATE ${SPHDEM_SANITIZE_FLAGS})
+  target_link_options(sphdemplugin PRIVATE ${SPHDEM_SANITIZE_FLAGS})
+  message(STATUS "SPHDEM: plugin and tests with ASan + UBSan (runtime ${SPHDEM_ASAN_RUNTIME})")
+endif()
 set_target_properties(sphdemplugin PROPERTIES
   PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugins"

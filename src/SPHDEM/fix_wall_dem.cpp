@@ -18,6 +18,7 @@
 
 #include "physics/sphdem_wall.h"
 
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -58,6 +59,7 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
     w.dim = s / 2;
     w.sign = (s % 2 == 0) ? 1 : -1;
     w.pos = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    w.pos_force = w.pos;
     w.mode = FIXED;
     w.vel = w.ramp = w.target = w.gain = w.vmax = w.load = 0.0;
     w.ivar = -1;
@@ -155,14 +157,17 @@ void FixWallDEM::init()
   }
 }
 
+// the forces of setup are those of the last step (a run continued, or read from a restart, goes
+// on as the unbroken run): the walls stand where they stood at the last force evaluation, not
+// where end_of_step() moved them for the next step
 void FixWallDEM::setup(int /*vflag*/)
 {
-  post_force(0);
+  compute_loads_and_forces(true);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixWallDEM::compute_loads_and_forces()
+void FixWallDEM::compute_loads_and_forces(bool last_positions)
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -172,10 +177,11 @@ void FixWallDEM::compute_loads_and_forces()
   const int nw = (int) walls.size();
   std::vector<double> local(nw + 1, 0.0), global(nw + 1, 0.0);
   for (int k = 0; k < nw; k++) {
-    const Wall &w = walls[k];
+    Wall &w = walls[k];
+    if (!last_positions) w.pos_force = w.pos;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      const double d = (x[i][w.dim] - w.pos) * w.sign;
+      const double d = (x[i][w.dim] - w.pos_force) * w.sign;
       const double delta = PlaneWall::overlap(d, radius[i]);
       if (delta <= 0.0) continue;
       const double fn = PlaneWall::force(kw, delta);
@@ -191,7 +197,7 @@ void FixWallDEM::compute_loads_and_forces()
 
 void FixWallDEM::post_force(int /*vflag*/)
 {
-  compute_loads_and_forces();
+  compute_loads_and_forces(false);
 }
 
 // move the walls for the next step, from this step's loads
@@ -225,10 +231,12 @@ double FixWallDEM::compute_vector(int n)
 void FixWallDEM::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
+  // a negative wall count marks the format with the positions of the last force evaluation
   std::vector<double> list;
   list.push_back(elapsed);
-  list.push_back((double) walls.size());
+  list.push_back(-(double) walls.size());
   for (const auto &w : walls) list.push_back(w.pos);
+  for (const auto &w : walls) list.push_back(w.pos_force);
   const int size = (int) (list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -238,8 +246,12 @@ void FixWallDEM::restart(char *buf)
 {
   auto *list = (double *) buf;
   elapsed = list[0];
-  const int n = static_cast<int>(list[1]);
+  const bool with_force_pos = list[1] < 0.0;    // older files hold pos only
+  const int n = std::abs(static_cast<int>(list[1]));
   if (n != (int) walls.size())
     error->all(FLERR, "Fix wall/dem: restart file has {} walls, this fix has {}", n, walls.size());
-  for (int k = 0; k < n; k++) walls[k].pos = list[2 + k];
+  for (int k = 0; k < n; k++) {
+    walls[k].pos = list[2 + k];
+    walls[k].pos_force = with_force_pos ? list[2 + n + k] : walls[k].pos;
+  }
 }

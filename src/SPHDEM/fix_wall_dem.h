@@ -38,6 +38,7 @@ class FixWallDEM : public Fix {
     std::string name;    // xlo ... zhi
     int dim, sign;       // axis; +1 for a lo wall (normal along +axis), -1 for hi
     double pos;
+    double pos_force;    // position at the last force evaluation (pos moves at end_of_step)
     int mode;
     double vel, ramp;             // VELOCITY
     double target, gain, vmax;    // FORCE
@@ -50,7 +51,7 @@ class FixWallDEM : public Fix {
   double elapsed;    // time since the fix was defined (s), for the ramps
   double energy;
 
-  void compute_loads_and_forces();
+  void compute_loads_and_forces(bool last_positions);
 };
 
 }    // namespace LAMMPS_NS

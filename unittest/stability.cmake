@@ -1,0 +1,26 @@
+# Stability map and long runs (examples/stability, issue 8), through build/lmp:
+#   stability.map_quick   sweep.py --quick --check: the reduced map of dt against the predicted
+#                         limit; asserts that every run at or below the limit is stable and that
+#                         no run blows up (every unstable run is caught by fix stability/guard
+#                         while its state is finite), apart from the known violations listed in
+#                         sweep.py (KNOWN) and examples/stability/README.md
+#   stability.long_quick  long_runs.py --quick --check: one long run per family at the limit
+#                         (6e4 steps for the Taylor-Green runs and 2e4 for the others here, 1e5 in
+#                         the full mode): mass, momentum, energy budget, with the known failures
+#                         of long_runs.py (KNOWN)
+# Included from unittest/CMakeLists.txt (SPHDEM_TEST_ENV, SPHDEM_PYTHON).
+set(_stab_src "${CMAKE_SOURCE_DIR}/examples/stability")
+set(_stab_work "${CMAKE_BINARY_DIR}/stability")
+file(MAKE_DIRECTORY "${_stab_work}/map" "${_stab_work}/long")
+
+add_test(NAME stability.map_quick
+  COMMAND ${SPHDEM_PYTHON} "${_stab_src}/sweep.py" --quick --check --jobs 2
+          --lmp "${CMAKE_BINARY_DIR}/lmp" --out "${_stab_work}/map"
+  WORKING_DIRECTORY "${_stab_work}/map")
+add_test(NAME stability.long_quick
+  COMMAND ${SPHDEM_PYTHON} "${_stab_src}/long_runs.py" --quick --check --jobs 2
+          --lmp "${CMAKE_BINARY_DIR}/lmp" --out "${_stab_work}/long"
+  WORKING_DIRECTORY "${_stab_work}/long")
+set_tests_properties(stability.map_quick stability.long_quick PROPERTIES
+  LABELS "robustness;stability" TIMEOUT 300 PROCESSORS 2 RESOURCE_LOCK sphdem_stability
+  ENVIRONMENT "${SPHDEM_TEST_ENV};MPLBACKEND=Agg")
