@@ -133,3 +133,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/getting_started.cmake)
 
 # --- issue 8: the stability map and the long runs (quick versions) ----------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/stability.cmake)
+
+# --- fix stability/guard: speed and Mach bounds ------------------------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/guard.cmake)

@@ -36,6 +36,7 @@ import concurrent.futures as cf
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -90,9 +91,21 @@ BOUNDS = {
 KNOWN = [
     ('sph_tg', q, 'at the CFL limit the single-evaluation predictor-corrector amplifies undamped '
      'modes by about (omega dt)^4/4 per step; with little viscous damping per step (c0 h/nu = 1900) '
-     'a mode grows from round-off after ~4.5e4 steps and saturates below the guard\'s density bound')
-    for q in ('decay_rate_err', 'ke_growth_max', 'budget_residual_max', 'rhomean_change_max')
+     'a mode grows from round-off after ~4.5e4 steps (it would saturate below the guard\'s density '
+     'bound; the speed bound 2 U stops it, see CAUGHT)')
+    for q in ('decay_rate_err', 'ke_growth_max', 'budget_residual_max')
 ]
+
+# Runs that fix stability/guard is expected to stop (README.md "Findings"): run -> (quantity named
+# in the guard's error, reason). --check reports the stop as CAUGHT, and fails when the run stops on
+# anything else or finishes (then README.md, the doc page and CAUGHT need updating).
+CAUGHT = {
+    'sph_tg': ('speed |v|', 'the growing mode of the CFL-limited Taylor-Green run is stopped by the '
+               'speed bound of fix stability/guard (2 U: the vortex only decays) at ~4.85e4 steps, '
+               'while its density error is still far below the density bound'),
+}
+GUARD_ERR = re.compile(r'ERROR(?: on proc \d+)?: Fix stability/guard: atom (\d+) \(type (\d+)\) at step (\d+): '
+                       r'(.+?) = (\S+)(?: > bound (\S+))? \(x = ')
 
 
 def run_one(job):
@@ -121,6 +134,13 @@ def loadhist(d):
 def analyse(name, d, rc, wall, v):
     log = open(os.path.join(d, 'log.lammps'), errors='replace').read()
     res = {'finished': int(rc == 0 and 'Total wall time' in log and 'ERROR' not in log), 'wall_s': round(wall, 1)}
+    g = GUARD_ERR.search(log)
+    if g:
+        res['guard_step'] = int(g.group(3))
+        res['guard_quantity'] = g.group(4)
+        res['guard_value'] = float(g.group(5))
+        if g.group(6):
+            res['guard_bound'] = float(g.group(6))
     dtline = [l for l in log.splitlines() if l.startswith('STAB timestep')]
     res['dt'] = float(dtline[-1].split()[2]) if dtline else float('nan')
     if not os.path.exists(os.path.join(d, 'history.dat')):
@@ -282,9 +302,18 @@ def main():
             res, h = analyse(name, d, rc, wall, v)
             if h is not None:
                 hists[name] = h
-            if not res['finished']:
+            if not res['finished'] and name in CAUGHT and res.get('guard_quantity') == CAUGHT[name][0]:
+                print('%s: CAUGHT by fix stability/guard at step %d: %s = %.6g > %.6g (expected)'
+                      % (name, res['guard_step'], res['guard_quantity'], res['guard_value'],
+                         res.get('guard_bound', float('nan'))))
+                known_seen.add((name, 'caught'))
+            elif not res['finished']:
                 ok = False
                 print('%s: did not finish (rc %s), see %s' % (name, rc, d))
+            elif name in CAUGHT:
+                ok = False
+                print('%s: finished, expected to be CAUGHT by the guard (%s): update CAUGHT, README.md '
+                      'and doc/Howto_stability.rst' % (name, CAUGHT[name][0]))
             for q, val in res.items():
                 b = BOUNDS.get((name, q), BOUNDS.get(('*', q)))
                 passed = '' if b is None else int(abs(val) <= b)
@@ -308,7 +337,8 @@ def main():
             ok = False
             print('KNOWN failure %s %s no longer fails: update KNOWN, README.md and doc/Howto_stability.rst'
                   % (run, q))
-    whys = sorted({k[2] for k in KNOWN if (k[0], k[1]) in known_seen})
+    whys = sorted({k[2] for k in KNOWN if (k[0], k[1]) in known_seen}
+                  | {CAUGHT[n][1] for n in CAUGHT if (n, 'caught') in known_seen})
     for w in whys:
         print('KNOWN: ' + w)
     with open(os.path.join(res_dir, 'long_runs.csv'), 'w', newline='') as fh:

@@ -101,7 +101,7 @@ KNOWN = [
 
 SPH_PC = re.compile(r'^fix sph/predcorr: timestep (\S+), limits: CFL (\S+), viscous (\S+), force (\S+)')
 GUARD = re.compile(r'ERROR(?: on proc \d+)?: Fix stability/guard: atom (\d+) \(type (\d+)\) at step (\d+): '
-                   r'(.+?) = (\S+) \(x = ')
+                   r'(.+?) = (\S+)(?: > bound \S+)? \(x = ')
 CHECK = re.compile(r'ERROR(?: on proc \d+)?: Fix sph/predcorr: timestep')
 ERROR = re.compile(r'^ERROR(?: on proc \d+)?: (.*)')
 

@@ -3,7 +3,8 @@
 
    fix stability/guard: a cheap check every N steps that stops a run with an error naming the
    atom ID, type, step and quantity when a position, velocity or density is not finite, a
-   density ratio leaves its bound, or a particle leaves a region (e.g. the walls' box).
+   density ratio leaves its bound, a speed |v| exceeds a bound (absolute, or a Mach number
+   |v|/c0 of the particle's SPH type), or a particle leaves a region (e.g. the walls' box).
 ------------------------------------------------------------------------- */
 
 #include "fix_stability_guard.h"
@@ -23,10 +24,10 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-/* fix ID group stability/guard N [density r] [region region-ID] */
+/* fix ID group stability/guard N [density r] [speed vmax] [mach m] [region region-ID] */
 
 FixStabilityGuard::FixStabilityGuard(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), rho_ratio(0.0), region(nullptr), sph(nullptr)
+    Fix(lmp, narg, arg), rho_ratio(0.0), vmax(0.0), mach(0.0), region(nullptr), sph(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix stability/guard", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -40,6 +41,14 @@ FixStabilityGuard::FixStabilityGuard(LAMMPS *lmp, int narg, char **arg) :
       if (!(rho_ratio > 0.0))
         error->all(FLERR, iarg + 1, "Fix stability/guard density ratio must be > 0, got {}",
                    rho_ratio);
+    } else if (strcmp(arg[iarg], "speed") == 0) {
+      vmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(vmax > 0.0))
+        error->all(FLERR, iarg + 1, "Fix stability/guard speed bound must be > 0, got {}", vmax);
+    } else if (strcmp(arg[iarg], "mach") == 0) {
+      mach = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(mach > 0.0))
+        error->all(FLERR, iarg + 1, "Fix stability/guard Mach bound must be > 0, got {}", mach);
     } else if (strcmp(arg[iarg], "region") == 0) {
       region_id = arg[iarg + 1];
     } else {
@@ -64,14 +73,23 @@ void FixStabilityGuard::init()
     if (!region) error->all(FLERR, "Fix stability/guard: region {} does not exist", region_id);
   }
   sph = nullptr;
-  if (rho_ratio > 0.0) {
+  if (rho_ratio > 0.0 || mach > 0.0) {
     sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
     if (!sph) sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
     if (!sph)
       error->all(FLERR,
-                 "Fix stability/guard density needs pair sph/quintic/viscous or sph-dem/coupled "
-                 "(for rho0)");
+                 "Fix stability/guard {} needs pair sph/quintic/viscous or sph-dem/coupled "
+                 "(for {})",
+                 rho_ratio > 0.0 ? "density" : "mach", rho_ratio > 0.0 ? "rho0" : "c0");
   }
+  // mach: the bound on |v|^2 per type, (mach c0)^2; a type without an SPH material line (a DEM
+  // type: its equation of state keeps c0 = 0) is not checked (< 0)
+  mach_v2.assign(atom->ntypes + 1, -1.0);
+  if (mach > 0.0)
+    for (int t = 1; t <= atom->ntypes; t++) {
+      const double c0 = sph->eos_of(t).c0;
+      if (c0 > 0.0) mach_v2[t] = (mach * c0) * (mach * c0);
+    }
 }
 
 void FixStabilityGuard::end_of_step()
@@ -87,6 +105,7 @@ void FixStabilityGuard::end_of_step()
     if (!(mask[i] & groupbit)) continue;
     const char *what = nullptr;
     double value = 0.0;
+    double bound = 0.0;    // speed and mach: the bound the value exceeded (printed after it)
     for (int d = 0; d < 3 && !what; d++) {
       if (!std::isfinite(x[i][d])) {
         what = "position";
@@ -100,18 +119,39 @@ void FixStabilityGuard::end_of_step()
       what = "density";
       value = rho[i];
     }
-    if (!what && rho_ratio > 0.0 && sph->mu_of(type[i]) >= 0.0) {
+    if (!what && rho_ratio > 0.0 && sph->eos_of(type[i]).c0 > 0.0) {
       const double r0 = sph->eos_of(type[i]).rho0;
       if (std::fabs(rho[i] / r0 - 1.0) > rho_ratio) {
         what = "density ratio rho/rho0";
         value = rho[i] / r0;
       }
     }
+    if (!what && (vmax > 0.0 || mach > 0.0)) {
+      // |v|^2 against the squared bounds: no square root unless a bound is exceeded
+      const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      if (vmax > 0.0 && v2 > vmax * vmax) {
+        what = "speed |v|";
+        value = std::sqrt(v2);
+        bound = vmax;
+      } else if (mach_v2[type[i]] >= 0.0 && v2 > mach_v2[type[i]]) {
+        what = "Mach number |v|/c0";
+        value = std::sqrt(v2) / sph->eos_of(type[i]).c0;
+        bound = mach;
+      }
+    }
     if (!what && region && !region->match(x[i][0], x[i][1], x[i][2])) {
       what = "position (outside the region)";
       value = x[i][0];
     }
-    if (what)
+    if (what && bound > 0.0)
+      error->one(FLERR,
+                 "Fix stability/guard: atom {} (type {}) at step {}: {} = {} > bound {} "
+                 "(x = {} {} {}, v = {} {} {}); a run going unstable, often in shear before the "
+                 "density shows it: reduce the time step (see the limits of fix sph/predcorr) or "
+                 "check the set-up",
+                 tag[i], type[i], update->ntimestep, what, value, bound, x[i][0], x[i][1], x[i][2],
+                 v[i][0], v[i][1], v[i][2]);
+    else if (what)
       error->one(FLERR,
                  "Fix stability/guard: atom {} (type {}) at step {}: {} = {} "
                  "(x = {} {} {}); reduce the time step or check the set-up",

@@ -14,6 +14,7 @@ FixStyle(stability/guard,FixStabilityGuard);
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -26,6 +27,9 @@ class FixStabilityGuard : public Fix {
 
  protected:
   double rho_ratio;         // > 0: stop when |rho/rho0 - 1| exceeds it
+  double vmax;              // > 0: stop when |v| exceeds it (speed keyword)
+  double mach;              // > 0: stop when |v| > mach c0 of the SPH type (mach keyword)
+  std::vector<double> mach_v2;    // per type: (mach c0)^2, or < 0 for a type without SPH material
   std::string region_id;    // stop when a particle leaves this region
   class Region *region;
   class PairSPHQuinticViscous *sph;
