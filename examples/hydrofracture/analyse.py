@@ -4,8 +4,7 @@
     analyse.py RUNDIR [--t-aspect T]
 
 Times count from the start of pumping (tconf in hf_meta.dat). Crack tip (KAU13 Fig. 14): the lowest broken bond within the central half of the block
-(|x - xc| < Wb/4) that has another break within 2 dx (a lone break ahead of the crack does not
-count until the crack reaches it); depth below the notch tip y0 = Hb - dn. Break-through
+(|x - xc| < Wb/4), the deck's own criterion; depth below the notch tip y0 = Hb - dn. Break-through
 (Fig. 15): the first time the tip is within 0.2 Hb of the block's bottom. Aspect ratio at time T
 (Fig. 16): crack length (y0 - y_tip) over the largest opening, the x-separation of the two crack
 walls (mean x-displacement of the rock in the strip (xk, xk + Wb/4) minus that in (xk - Wb/4, xk),
@@ -44,7 +43,8 @@ def analyse(rundir, t_aspect=None):
     g = geometry(rundir)
     hist = sphdem.read_history(os.path.join(rundir, 'hf_history.dat'))
     breaks = sphdem.read_breaklog(os.path.join(rundir, 'breaks.dat'))
-    filt = dict(xc=g['xc'], band=0.25 * g['Wb'], d=2.0 * g['dx'], min_neighbours=1)
+    # the deck's own criterion: the lowest break within the central half of the block
+    filt = dict(xc=g['xc'], band=0.25 * g['Wb'])
     tbt = sphdem.break_through_time(breaks, y_bottom=0.0, tol=0.2 * g['Hb'], **filt)
     th, yh = sphdem.tip_history(breaks, **filt)
     # times from the start of pumping (the piston starts at tconf)

@@ -53,9 +53,10 @@ def run_one(args):
     if nprocs > 1:
         cmd = ['mpirun', '-np', str(nprocs), '-x', 'LAMMPS_PLUGIN_PATH', '-x', 'LD_LIBRARY_PATH'] + cmd
     t0 = time.time()
+    rc = 0
     if rerun:
-        subprocess.run(cmd, cwd=d, check=True, env=dict(os.environ, OMP_NUM_THREADS='1'))
-    return dict(mu=mu, dir=d, wall=time.time() - t0)
+        rc = subprocess.run(cmd, cwd=d, env=dict(os.environ, OMP_NUM_THREADS='1')).returncode
+    return dict(mu=mu, dir=d, wall=time.time() - t0, rc=rc)
 
 
 def panels(frames, path, titles, width):
@@ -113,6 +114,9 @@ def main():
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         runs = list(ex.map(run_one, jobs))
 
+    failed = [r['mu'] for r in runs if r['rc'] != 0]
+    if failed:
+        print(f'runs that stopped with an ERROR (see their log.lammps): mu {failed}')
     first = [analyse.analyse(r['dir']) for r in runs]
     tbt = np.array([f['t_break'] for f in first])
     tfirst = np.array([f['t_first'] for f in first])
@@ -177,7 +181,7 @@ def main():
            4.0)
 
     if a.check_physics:
-        bad = []
+        bad = [f'mu {mu:g}: the run stopped with an ERROR' for mu in failed]
         for mu, r in zip(mus, res):
             g = r['geometry']
             h = r['hist']
