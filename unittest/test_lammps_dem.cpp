@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -485,4 +486,35 @@ TEST(DEMBond, RepeatedPairStyleSwitchesBreaklog)
   EXPECT_EQ(records("dem_test_log_b.txt"), 1);
   std::remove("dem_test_log_a.txt");
   std::remove("dem_test_log_b.txt");
+}
+
+// the DEM time-step check at setup: limit 0.2 sqrt(m_min/k_ij) (sqrt(1 + zeta^2) - zeta), with
+// k_ij = 500 N/m, m = 1e-3 kg/m: 2.828e-4 s undamped, 1.748e-4 s at zeta = 0.5; a warning only
+// above it, and only for particles integrated by their forces (not fix move)
+TEST(DEMBond, TimestepCheckWarnsAboveTheDampedLimit)
+{
+  auto logged = [](const std::string &coeff, const std::string &fix, double dt) {
+    Lammps L;
+    L.cmds(two_disks("dem/latticebond", coeff));
+    L.cmds({"log dem_test_limit.log", fix, fmt::format("timestep {}", dt), "run 0 post no",
+            "log none"});
+    std::ifstream in("dem_test_limit.log");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove("dem_test_limit.log");
+    return text;
+  };
+  const std::string nve = "fix nve all nve", mv = "fix mv all move linear 0 0 0 units box";
+  std::string t = logged("1e6 0.01", nve, 2.0e-4);
+  EXPECT_NE(t.find("DEM limit 0.0002828"), std::string::npos) << t;
+  EXPECT_EQ(t.find("WARNING"), std::string::npos) << t;
+  t = logged("1e6 0.01", nve, 3.0e-4);
+  EXPECT_NE(t.find("WARNING: Pair dem/latticebond: timestep"), std::string::npos) << t;
+  t = logged("1e6 0.01 zeta 0.5", nve, 2.0e-4);
+  EXPECT_NE(t.find("DEM limit 0.0001748"), std::string::npos) << t;
+  EXPECT_NE(t.find("WARNING"), std::string::npos) << t;
+  t = logged("1e6 0.01 zeta 0.5", nve, 1.7e-4);
+  EXPECT_EQ(t.find("WARNING"), std::string::npos) << t;
+  t = logged("1e6 0.01", mv, 3.0e-4);
+  EXPECT_EQ(t.find("WARNING"), std::string::npos) << t;
+  EXPECT_EQ(t.find("DEM limit"), std::string::npos) << t;
 }

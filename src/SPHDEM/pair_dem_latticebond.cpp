@@ -14,6 +14,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_dem_bondstore.h"
 #include "force.h"
 #include "memory.h"
@@ -24,6 +25,7 @@
 #include "update.h"
 
 #include "physics/sphdem_dem_bond.h"
+#include "physics/sphdem_predcorr.h"
 
 #include <algorithm>
 #include <cmath>
@@ -290,6 +292,52 @@ double PairDEMLatticeBond::init_one(int i, int j)
 void PairDEMLatticeBond::setup()
 {
   if (create_flag && !store->created) create_bonds();
+  check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   the DEM time-step limit of MODEL.md sec. 5 over the type pairs of this style and the particles
+   integrated by their forces, with the dashpot factor (TimestepLimits::dem_damped); printed at
+   setup, a warning above it
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::check_timestep()
+{
+  // only particles that an integrator moves by their forces count: fix move prescribes motion
+  int dynbits = 0;
+  for (const auto &f : modify->get_fix_list())
+    if (f->time_integrate && !utils::strmatch(f->style, "^move")) dynbits |= f->groupbit;
+  const int n = atom->ntypes;
+  std::vector<double> mloc(n + 1, 1.0e300), mmin(n + 1, 1.0e300);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & dynbits) mloc[atom->type[i]] = MIN(mloc[atom->type[i]], atom->rmass[i]);
+  MPI_Allreduce(mloc.data(), mmin.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
+  double limit = SPHDEM::TimestepLimits::NONE;
+  int ilim = 0, jlim = 0;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j] || kstiff[i][j] <= 0.0 || mmin[i] > 1.0e299 || mmin[j] > 1.0e299) continue;
+      const double kij = DEMBondLaw::kij(kstiff[i][j], maxrad[i], maxrad[j]);
+      const double m = MIN(mmin[i], mmin[j]);
+      double zeta = 0.0;
+      if (dampstyle[i][j] == DAMP_RATIO) zeta = dampc[i][j];
+      if (dampstyle[i][j] == DAMP_ESYS) zeta = DEMBondLaw::esys_zeta(dampc[i][j], kij, 0.5 * m);
+      const double lim = SPHDEM::TimestepLimits::dem_damped(m, kij, zeta);
+      if (lim < limit) {
+        limit = lim;
+        ilim = i;
+        jlim = j;
+      }
+    }
+  if (limit >= SPHDEM::TimestepLimits::NONE) return;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair dem/latticebond: timestep {:.4g}, DEM limit {:.4g} (types {} {})\n",
+                   update->dt, limit, ilim, jlim);
+  if (update->dt > limit && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair dem/latticebond: timestep {:.4g} exceeds the DEM limit {:.4g} = 0.2 "
+                   "sqrt(m_min/k_ij) (sqrt(1 + zeta^2) - zeta) of types {} {}",
+                   update->dt, limit, ilim, jlim);
 }
 
 void PairDEMLatticeBond::create_bonds()

@@ -68,6 +68,7 @@ class PairDEMLatticeBond : public Pair {
   void allocate();
   void create_bonds();
   void write_bondlog();
+  void check_timestep();
   bool break_bonds();
   void map_partners();
   template <int EVFLAG, int NEWTON_PAIR> void eval();

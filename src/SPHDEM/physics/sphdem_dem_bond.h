@@ -57,6 +57,12 @@ struct DEMBondLaw {
 
   // ESyS dashpot coefficient c: F_i = -c v_ij
   static inline double esys_damp(double A, double radsum, double r) { return 2.0 * A * radsum / r; }
+  // the damping ratio of the ESyS dashpot at contact (coefficient 2A) on a pair of stiffness kij
+  // and reduced mass meff: zeta = 2A / (2 sqrt(kij meff))
+  static inline double esys_zeta(double A, double kij, double meff)
+  {
+    return A / std::sqrt(kij * meff);
+  }
   // ratio-form normal dashpot coefficient c: F_i = -c (v_ij . e) e
   static inline double ratio_damp(double zeta, double kij, double mi, double mj)
   {

@@ -57,6 +57,7 @@ struct TimestepLimits {
   static inline double viscous(double h, double nu) { return nu > 0.0 ? 0.125 * h * h / nu : NONE; }
   static double force(double h, double amax);
   static double dem(double mmin, double kmax);
+  static double dem_damped(double mmin, double kmax, double zeta);
 };
 
 }    // namespace SPHDEM
@@ -70,6 +71,15 @@ inline double SPHDEM::TimestepLimits::force(double h, double amax)
 inline double SPHDEM::TimestepLimits::dem(double mmin, double kmax)
 {
   return kmax > 0.0 ? 0.2 * std::sqrt(mmin / kmax) : NONE;
+}
+// the DEM limit with a normal dashpot of damping ratio zeta: velocity Verlet on a damped spring
+// is stable for omega dt < 2 (sqrt(1 + zeta^2) - zeta); the undamped limit scales by that factor
+// (measured in examples/stability: unstable at zeta = 1.5 at the undamped limit, stable with the
+// factor up to zeta = 30)
+inline double SPHDEM::TimestepLimits::dem_damped(double mmin, double kmax, double zeta)
+{
+  const double z = zeta > 0.0 ? zeta : 0.0;
+  return dem(mmin, kmax) * (std::sqrt(1.0 + z * z) - z);
 }
 
 #endif
