@@ -106,19 +106,11 @@ void FixSPHPredCorr::init()
   dtv = update->dt;
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix sph/predcorr does not support run_style respa");
-  sph = find_sph_pair();
+  sph = PairSPHQuinticViscous::find(lmp);
   if (!sph)
     error->all(FLERR,
                "Fix sph/predcorr needs pair_style sph/quintic/viscous or sph-dem/coupled "
                "(alone or in a hybrid)");
-}
-
-// the SPH pair style (alone or in a hybrid), or null
-PairSPHQuinticViscous *FixSPHPredCorr::find_sph_pair() const
-{
-  auto *p = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
-  if (!p) p = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
-  return p;
 }
 
 void FixSPHPredCorr::reset_dt()
@@ -294,7 +286,7 @@ double FixSPHPredCorr::group_state(int which)
   // before the first run there is none yet or it has no coefficients (then no density error)
   const PairSPHQuinticViscous *pair = nullptr;
   if (which == 2) {
-    pair = find_sph_pair();
+    pair = PairSPHQuinticViscous::find(lmp);
     if (pair && !pair->allocated) pair = nullptr;
   }
 
@@ -311,7 +303,7 @@ double FixSPHPredCorr::group_state(int which)
         local += m * v2;
         break;
       case 2:
-        if (pair && pair->h_of(type[i], type[i]) > 0.0)
+        if (pair && pair->has_material(type[i]))
           local = MAX(local, fabs(rho[i] * pair->eos_of(type[i]).rho0inv - 1.0));
         break;
       default:

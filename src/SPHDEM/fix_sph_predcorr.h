@@ -58,7 +58,6 @@ class FixSPHPredCorr : public Fix {
 
   void check_timestep();
   double group_state(int);
-  class PairSPHQuinticViscous *find_sph_pair() const;
   void store_rates();
 };
 

@@ -74,8 +74,7 @@ void FixStabilityGuard::init()
   }
   sph = nullptr;
   if (rho_ratio > 0.0 || mach > 0.0) {
-    sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph/quintic/viscous", 0));
-    if (!sph) sph = dynamic_cast<PairSPHQuinticViscous *>(force->pair_match("^sph-dem/coupled", 0));
+    sph = PairSPHQuinticViscous::find(lmp);
     if (!sph)
       error->all(FLERR,
                  "Fix stability/guard {} needs pair sph/quintic/viscous or sph-dem/coupled "
@@ -83,12 +82,14 @@ void FixStabilityGuard::init()
                  rho_ratio > 0.0 ? "density" : "mach", rho_ratio > 0.0 ? "rho0" : "c0");
   }
   // mach: the bound on |v|^2 per type, (mach c0)^2; a type without an SPH material line (a DEM
-  // type: its equation of state keeps c0 = 0) is not checked (< 0)
+  // type) is not checked (< 0)
   mach_v2.assign(atom->ntypes + 1, -1.0);
   if (mach > 0.0)
     for (int t = 1; t <= atom->ntypes; t++) {
-      const double c0 = sph->eos_of(t).c0;
-      if (c0 > 0.0) mach_v2[t] = (mach * c0) * (mach * c0);
+      if (sph->has_material(t)) {
+        const double c0 = sph->eos_of(t).c0;
+        mach_v2[t] = (mach * c0) * (mach * c0);
+      }
     }
 }
 
@@ -119,7 +120,7 @@ void FixStabilityGuard::end_of_step()
       what = "density";
       value = rho[i];
     }
-    if (!what && rho_ratio > 0.0 && sph->eos_of(type[i]).c0 > 0.0) {
+    if (!what && rho_ratio > 0.0 && sph->has_material(type[i])) {
       const double r0 = sph->eos_of(type[i]).rho0;
       if (std::fabs(rho[i] / r0 - 1.0) > rho_ratio) {
         what = "density ratio rho/rho0";

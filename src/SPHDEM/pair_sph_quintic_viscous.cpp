@@ -87,6 +87,16 @@ void PairSPHQuinticViscous::allocate()
   kern.assign((size_t) n * n, QuinticKernel());
 }
 
+/* ---------------------------------------------------------------------- */
+
+PairSPHQuinticViscous *PairSPHQuinticViscous::find(LAMMPS *lmp)
+{
+  auto *p =
+      dynamic_cast<PairSPHQuinticViscous *>(lmp->force->pair_match("^sph/quintic/viscous", 0));
+  if (!p) p = dynamic_cast<PairSPHQuinticViscous *>(lmp->force->pair_match("^sph-dem/coupled", 0));
+  return p;
+}
+
 /* ----------------------------------------------------------------------
    pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
                                   [boundary paper|adami group-ID] [gravity gx gy gz]

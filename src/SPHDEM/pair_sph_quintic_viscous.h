@@ -55,6 +55,11 @@ class PairSPHQuinticViscous : public Pair {
   const SPHDEM::TaitEOS &eos_of(int itype) const { return eos[itype]; }
   double mu_of(int itype) const { return mu[itype]; }
   double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
+  // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a virtual DEM type
+  bool has_material(int itype) const { return material_set[itype] != 0; }
+  // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or
+  // sph-dem/coupled), or null
+  static PairSPHQuinticViscous *find(class LAMMPS *lmp);
 
  protected:
   int visc_request;       // viscosity keyword: VISC_FULL or VISC_MORRIS
