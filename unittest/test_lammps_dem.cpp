@@ -171,11 +171,11 @@ TEST(DEMLattice, ConservesMomentumAndEnergy)
 TEST(DEMBond, BondlogListsEveryBondOnce)
 {
   Lammps L;
-  L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array",
-          "boundary p p p", "lattice hex 1e-3", "region box block 0 6 0 4 -0.5 0.5",
-          "create_box 1 box", "create_atoms 1 box", "set group all diameter 1e-3",
-          "set group all mass 2e-3", "pair_style dem/latticebond bondlog dem_test_bonds.txt",
-          "pair_coeff 1 1 1e9 0.5", "run 0 post no"});
+  L.cmds({"units si", "dimension 2", "atom_style sphere", "atom_modify map array", "boundary p p p",
+          "lattice hex 1e-3", "region box block 0 6 0 4 -0.5 0.5", "create_box 1 box",
+          "create_atoms 1 box", "set group all diameter 1e-3", "set group all mass 2e-3",
+          "pair_style dem/latticebond bondlog dem_test_bonds.txt", "pair_coeff 1 1 1e9 0.5",
+          "run 0 post no"});
   const int natoms = (int) L.atom()->natoms;
   std::ifstream in("dem_test_bonds.txt");
   std::string header;

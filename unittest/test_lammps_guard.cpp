@@ -65,8 +65,9 @@ void expect_has(const std::string &err, const std::vector<std::string> &parts)
 TEST(GuardSpeed, StopsAFastParticleWithItsIdSpeedAndBound)
 {
   const std::string err = run_with("fix g all stability/guard 5 speed 1.0");
-  expect_has(err, {"Fix stability/guard: atom 13 (type 1) at step 5: speed |v| = ", "> bound 1 ",
-                   "reduce the time step"});
+  expect_has(err,
+             {"Fix stability/guard: atom 13 (type 1) at step 5: speed |v| = ", "> bound 1 ",
+              "reduce the time step"});
   // the printed speed is the particle's speed
   const auto at = err.find("speed |v| = ");
   ASSERT_NE(at, std::string::npos);
@@ -90,8 +91,9 @@ TEST(GuardSpeed, BelowTheBoundTheRunGoesOn)
 TEST(GuardSpeed, MachBoundUsesTheSoundSpeedOfTheType)
 {
   const std::string err = run_with("fix g all stability/guard 1 mach 0.3");
-  expect_has(err, {"Fix stability/guard: atom 13 (type 1) at step 1: Mach number |v|/c0 = ",
-                   "> bound 0.3 "});
+  expect_has(
+      err,
+      {"Fix stability/guard: atom 13 (type 1) at step 1: Mach number |v|/c0 = ", "> bound 0.3 "});
   const auto at = err.find("|v|/c0 = ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_NEAR(std::stod(err.substr(at + 9)), 0.5, 0.005) << err;

@@ -26,11 +26,11 @@ class FixStabilityGuard : public Fix {
   void end_of_step() override;
 
  protected:
-  double rho_ratio;         // > 0: stop when |rho/rho0 - 1| exceeds it
-  double vmax;              // > 0: stop when |v| exceeds it (speed keyword)
-  double mach;              // > 0: stop when |v| > mach c0 of the SPH type (mach keyword)
+  double rho_ratio;               // > 0: stop when |rho/rho0 - 1| exceeds it
+  double vmax;                    // > 0: stop when |v| exceeds it (speed keyword)
+  double mach;                    // > 0: stop when |v| > mach c0 of the SPH type (mach keyword)
   std::vector<double> mach_v2;    // per type: (mach c0)^2, or < 0 for a type without SPH material
-  std::string region_id;    // stop when a particle leaves this region
+  std::string region_id;          // stop when a particle leaves this region
   class Region *region;
   class PairSPHQuinticViscous *sph;
 };

@@ -419,8 +419,7 @@ void PairDEMLatticeBond::write_bondlog()
   fmt::print(fp, "# bonds of pair dem/latticebond formed at step {}: id_low id_high r0\n",
              update->ntimestep);
   for (size_t k : order)
-    fmt::print(fp, "{} {} {:.10g}\n", (tagint) all[3 * k], (tagint) all[3 * k + 1],
-               all[3 * k + 2]);
+    fmt::print(fp, "{} {} {:.10g}\n", (tagint) all[3 * k], (tagint) all[3 * k + 1], all[3 * k + 2]);
   fclose(fp);
 }
 

@@ -39,7 +39,6 @@ class PairDEMLatticeBond : public Pair {
   void *extract_peratom(const char *, int &) override;
   double memory_usage() override;
 
-
  protected:
   enum { R0_SUM = 0, R0_INITIAL = 1 };
   // damping styles: SPHDEM::DEMBondLaw::DAMP_NONE, DAMP_ESYS, DAMP_RATIO

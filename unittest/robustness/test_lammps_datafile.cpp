@@ -27,9 +27,8 @@ namespace {
 
 // per-atom columns gathered by atom ID on every rank
 enum { X0, X1, X2, V0, V1, V2, W0, W1, W2, RHO, RAD, MASS, ESPH, CV, TYPE, IMG, NCOL };
-const char *const COLNAME[NCOL] = {"x",   "y",      "z",  "vx", "vy",   "vz",  "wx",   "wy",
-                                   "wz",  "rho",    "radius", "rmass", "esph", "cv", "type",
-                                   "image"};
+const char *const COLNAME[NCOL] = {"x",  "y",   "z",      "vx",    "vy",   "vz", "wx",   "wy",
+                                   "wz", "rho", "radius", "rmass", "esph", "cv", "type", "image"};
 
 std::vector<double> gather(Lammps &L)
 {
@@ -130,7 +129,7 @@ TEST(DataFile, HybridSphereSphRoundTrip)
   const size_t n = before.size() / NCOL;
   ASSERT_GT(n, 0u);
   const auto img0 = (double) (((imageint) IMGMAX << IMG2BITS) | ((imageint) IMGMAX << IMGBITS) |
-                               (imageint) IMGMAX);
+                              (imageint) IMGMAX);
   bool crossed = false;
   for (size_t k = 0; k < n; k++) crossed |= before[k * NCOL + IMG] != img0;
   EXPECT_TRUE(crossed) << "the test needs particles that crossed the periodic boundaries";
