@@ -2,9 +2,10 @@
    SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
    https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
 
-   pair_style sph/quintic/viscous: weakly compressible viscous SPH with the quintic kernel.
-   The formulas live in physics/ (kernel, equation of state, SPH stress); this file holds the
-   LAMMPS glue: coefficients, the neighbour loops, communication and restart.
+   pair_style sph/quintic/viscous: weakly compressible viscous SPH with the
+quintic kernel. The formulas live in physics/ (kernel, equation of state, SPH
+stress); this file holds the LAMMPS glue: coefficients, the neighbour loops,
+communication and restart.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_quintic_viscous.h"
@@ -31,15 +32,21 @@ using SPHDEM::SymTensor;
 
 namespace {
 enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
-}
+// a row of a contiguous LAMMPS n x 3 array (x, v, f), as the OPENMP package's
+// dbl3_t
+struct vec3 {
+  double x, y, z;
+};
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
     bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), hcoeff(nullptr), nmax(0), eps(nullptr),
-    gradv(nullptr), sfac(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6),
-    ngrad(9), stab_beta(0.0), comm_stage(COMM_EPS)
+    gradv(nullptr), sfac(nullptr), vol(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr),
+    ncomp(6), ngrad(9), stab_beta(0.0), comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1),
+    maxpair_i(0), maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -54,9 +61,14 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
 
 PairSPHQuinticViscous::~PairSPHQuinticViscous()
 {
+  memory->destroy(pair_off);
+  memory->destroy(pair_cnt);
+  memory->destroy(pair_j);
+  memory->destroy(pair_w);
   memory->destroy(eps);
   memory->destroy(gradv);
   memory->destroy(sfac);
+  memory->destroy(vol);
   memory->destroy(pressure);
   memory->destroy(veff);
   memory->destroy(bsum);
@@ -99,7 +111,8 @@ PairSPHQuinticViscous *PairSPHQuinticViscous::find(LAMMPS *lmp)
 
 /* ----------------------------------------------------------------------
    pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
-                                  [boundary paper|adami group-ID] [gravity gx gy gz]
+                                  [boundary paper|adami group-ID] [gravity gx gy
+gz]
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::settings(int narg, char **arg)
@@ -123,7 +136,8 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         visc_request = VISC_MORRIS;
       else
         error->all(FLERR, iarg + 1,
-                   "Unknown pair_style sph/quintic/viscous viscosity form {}: use full or morris",
+                   "Unknown pair_style sph/quintic/viscous viscosity form {}: "
+                   "use full or morris",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "trace") == 0) {
@@ -148,10 +162,10 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         bnd_group = arg[iarg + 2];
         iarg += 3;
       } else {
-        error->all(
-            FLERR, iarg + 1,
-            "Unknown pair_style sph/quintic/viscous boundary treatment {}: use paper or adami",
-            arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair_style sph/quintic/viscous boundary treatment "
+                   "{}: use paper or adami",
+                   arg[iarg + 1]);
       }
     } else if (strcmp(arg[iarg], "stabilize") == 0) {
       if (iarg + 2 > narg)
@@ -188,8 +202,9 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a diagonal block)
-   pair_coeff I J h                        smoothing length of a mixed pair only
+   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a
+diagonal block) pair_coeff I J h                        smoothing length of a
+mixed pair only
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::coeff(int narg, char **arg)
@@ -207,12 +222,15 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
   const double h = utils::numeric(FLERR, arg[narg == 3 ? 2 : 5], false, lmp);
   if (!(h > 0.0))
     error->all(FLERR, narg == 3 ? 2 : 5,
-               "Pair_coeff sph/quintic/viscous: smoothing length h must be > 0, got {}", h);
+               "Pair_coeff sph/quintic/viscous: smoothing length h must be > "
+               "0, got {}",
+               h);
 
   if (narg >= 6) {
     if (ilo != jlo || ihi != jhi)
       error->all(FLERR,
-                 "Pair_coeff sph/quintic/viscous: material (rho0 c0 mu) is per type; give "
+                 "Pair_coeff sph/quintic/viscous: material (rho0 c0 mu) is per "
+                 "type; give "
                  "it as 'I I ...' or '* * ...', and a mixed pair as 'I J h'");
     const double rho0 = utils::numeric(FLERR, arg[2], false, lmp);
     const double c0 = utils::numeric(FLERR, arg[3], false, lmp);
@@ -232,7 +250,8 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
                  mu_one);
     if (gamma < 1 || gamma > 15)
       error->all(FLERR, 7,
-                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in 1..15, got {}",
+                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in "
+                 "1..15, got {}",
                  gamma);
     for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, mu_one, gamma);
   }
@@ -265,12 +284,14 @@ void PairSPHQuinticViscous::init_style()
                "atom_style sph, or atom_style hybrid sphere sph");
   if (!comm->ghost_velocity)
     error->all(FLERR,
-               "Pair sph/quintic/viscous needs ghost-atom velocities: add 'comm_modify vel yes'");
+               "Pair sph/quintic/viscous needs ghost-atom velocities: "
+               "add 'comm_modify vel yes'");
   dim = domain->dimension;
   if (atom->rmass_flag == 0 && atom->mass == nullptr)
     error->all(FLERR, "Pair sph/quintic/viscous needs per-type or per-atom masses");
 
-  // skip what the deck does not ask for: no strain-rate pass and no communication when mu = 0
+  // skip what the deck does not ask for: no strain-rate pass and no
+  // communication when mu = 0
   double mumax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     if (material_set[i]) mumax = MAX(mumax, mu[i]);
@@ -300,7 +321,8 @@ void PairSPHQuinticViscous::init_style()
       for (int j = i; j <= atom->ntypes; j++)
         if (setflag[i][j] && hcoeff[i][j] > 0.0 && repulsion.r0 > 3.0 * hcoeff[i][j])
           error->all(FLERR,
-                     "Pair sph/quintic/viscous repulsion r0 {} exceeds the pair cutoff 3h = {} of "
+                     "Pair sph/quintic/viscous repulsion r0 {} exceeds the "
+                     "pair cutoff 3h = {} of "
                      "types {} {}",
                      repulsion.r0, 3.0 * hcoeff[i][j], i, j);
   }
@@ -318,7 +340,8 @@ double PairSPHQuinticViscous::init_one(int i, int j)
                  "Pair sph/quintic/viscous: type {} has no material; give "
                  "'pair_coeff {} {} rho0 c0 mu h'",
                  t, t, t);
-  // no smoothing length of its own (a mixed pair, or sph-dem/coupled's "I J sph"): mix
+  // no smoothing length of its own (a mixed pair, or sph-dem/coupled's "I J
+  // sph"): mix
   if (setflag[i][j] == 0 || !(hcoeff[i][j] > 0.0))
     hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
 
@@ -333,21 +356,31 @@ double PairSPHQuinticViscous::init_one(int i, int j)
 
 void PairSPHQuinticViscous::grow_peratom()
 {
-  if (atom->nmax <= nmax) return;
+  // only the arrays the deck's options read: no strain rate without full
+  // viscosity, no boundary sums without boundary adami
+  const bool full = full_viscosity();
+  const bool adami = (bnd_mode == BND_ADAMI);
+  const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (dim << 2) | (nthr_alloc << 4);
+  if (atom->nmax <= nmax && layout == layout_have) return;
   nmax = atom->nmax;
+  layout_have = layout;
   memory->destroy(eps);
   memory->destroy(gradv);
   memory->destroy(sfac);
+  memory->destroy(vol);
   memory->destroy(pressure);
   memory->destroy(veff);
   memory->destroy(bsum);
-  memory->create(eps, nmax, ncomp, "pair:eps");
-  memory->create(gradv, nmax, ngrad, "pair:gradv");
-  if (bnd_mode == BND_ADAMI) {
-    memory->create(veff, nmax, 3, "pair:veff");
-    memory->create(bsum, nmax, SPHDEM::AdamiBoundary::NSUM, "pair:bsum");
+  if (full) {
+    memory->create(eps, nmax, ncomp, "pair:eps");
+    memory->create(gradv, nmax * nthr_alloc, ngrad, "pair:gradv");
   }
-  memory->create(sfac, (bigint) nmax * ncomp, "pair:sfac");
+  if (adami) {
+    memory->create(veff, nmax, 3, "pair:veff");
+    memory->create(bsum, nmax * nthr_alloc, SPHDEM::AdamiBoundary::NSUM, "pair:bsum");
+  }
+  memory->create(sfac, (bigint) nmax * ((full ? ncomp : 1) + 2), "pair:sfac");
+  if (full) memory->create(vol, nmax, "pair:vol");
   memory->create(pressure, nmax, "pair:pressure");
 }
 
@@ -362,53 +395,123 @@ void PairSPHQuinticViscous::select_pairs()
   pmass = atom->rmass;
 }
 
+/* ----------------------------------------------------------------------
+   the step: [boundary sums], [strain rate], stress, momentum and continuity,
+[repulsion]. The OpenMP variant runs the same passes on thread ranges
+(pair_sph_quintic_viscous_omp.cpp).
+------------------------------------------------------------------------- */
+
 void PairSPHQuinticViscous::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_peratom();
   select_pairs();
-  const int newton = force->newton_pair;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int inum = lv.inum;
 
-  // velocities the sums see: the atoms' own, or with extrapolated wall velocities
-  const double *const *vel = atom->v;
   if (bnd_mode == BND_ADAMI) {
-    pressure_pass();
+    pressure_range(0, nall);
+    if (nall > 0) memset(bsum[0], 0, sizeof(double) * (size_t) nall * nsum_boundary());
+    boundary_range(0, inum, bsum[0]);
+    boundary_comm_reverse();
+    boundary_extrapolate(0, nlocal);
+    boundary_comm_forward();
+  }
+  const double *const *vel = sum_velocities();
+  if (full_viscosity()) {
+    volume_range(0, nall);
+    pair_cache_setup();
+    if (nall > 0) memset(gradv[0], 0, sizeof(double) * (size_t) nall * ngrad);
+    strain_rate_range(vel, 0, inum, gradv[0]);
+    strain_rate_comm();
+  }
+  stress_range(0, nall);
+  eval_range(evflag, vel, 0, inum, atom->f, atom->drho);
+  if (rep_groupbit) repulsion_range(evflag, 0, inum, atom->f);
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+const double *const *PairSPHQuinticViscous::sum_velocities() const
+{
+  return (bnd_mode == BND_ADAMI) ? veff : atom->v;
+}
+
+int PairSPHQuinticViscous::nsum_boundary() const
+{
+  return SPHDEM::AdamiBoundary::NSUM;
+}
+
+/* ----------------------------------------------------------------------
+   dispatch of the neighbour passes on newton, dimension and viscosity: once per
+call, so that the inner loops carry no option branches
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, double **f)
+{
+  const int newton = force->newton_pair;
+  if (evflag_) {
     if (newton)
-      boundary_pass<1>();
+      repulsion_loop<1, 1>(iifrom, iito, f);
     else
-      boundary_pass<0>();
-    vel = veff;
+      repulsion_loop<1, 0>(iifrom, iito, f);
+  } else {
+    if (newton)
+      repulsion_loop<0, 1>(iifrom, iito, f);
+    else
+      repulsion_loop<0, 0>(iifrom, iito, f);
   }
+}
 
-  if (visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB) {
-    if (dim == 2) {
-      if (newton)
-        strain_rate_pass<1, 2>(vel);
-      else
-        strain_rate_pass<0, 2>(vel);
-    } else {
-      if (newton)
-        strain_rate_pass<1, 3>(vel);
-      else
-        strain_rate_pass<0, 3>(vel);
-    }
-  }
-  if (dim == 2)
-    stress_pass<2>(visc_mode);
+void PairSPHQuinticViscous::boundary_range(int iifrom, int iito, double *B)
+{
+  if (force->newton_pair)
+    boundary_loop<1>(iifrom, iito, B);
   else
-    stress_pass<3>(visc_mode);
+    boundary_loop<0>(iifrom, iito, B);
+}
 
-#define SPHDEM_EVAL(V, D)    \
-  if (evflag) {              \
-    if (newton)              \
-      eval<1, 1, V, D>(vel); \
-    else                     \
-      eval<1, 0, V, D>(vel); \
-  } else {                   \
-    if (newton)              \
-      eval<0, 1, V, D>(vel); \
-    else                     \
-      eval<0, 0, V, D>(vel); \
+void PairSPHQuinticViscous::strain_rate_range(const double *const *v, int iifrom, int iito,
+                                              double *G)
+{
+  const int newton = force->newton_pair;
+  if (dim == 2) {
+    if (newton)
+      strain_rate_loop<1, 2>(v, iifrom, iito, G);
+    else
+      strain_rate_loop<0, 2>(v, iifrom, iito, G);
+  } else {
+    if (newton)
+      strain_rate_loop<1, 3>(v, iifrom, iito, G);
+    else
+      strain_rate_loop<0, 3>(v, iifrom, iito, G);
+  }
+}
+
+void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
+{
+  if (dim == 2)
+    stress_loop<2>(ifrom, ito);
+  else
+    stress_loop<3>(ifrom, ito);
+}
+
+void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int iifrom, int iito,
+                                       double **f, double *drho)
+{
+  const int newton = force->newton_pair;
+#define SPHDEM_EVAL(V, D)                         \
+  if (evflag_) {                                  \
+    if (newton)                                   \
+      eval<1, 1, V, D>(v, iifrom, iito, f, drho); \
+    else                                          \
+      eval<1, 0, V, D>(v, iifrom, iito, f, drho); \
+  } else {                                        \
+    if (newton)                                   \
+      eval<0, 1, V, D>(v, iifrom, iito, f, drho); \
+    else                                          \
+      eval<0, 0, V, D>(v, iifrom, iito, f, drho); \
   }
 
   if (dim == 2) {
@@ -433,32 +536,17 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
     }
   }
 #undef SPHDEM_EVAL
-
-  if (rep_groupbit) {
-    if (evflag) {
-      if (newton)
-        repulsion_pass<1, 1>();
-      else
-        repulsion_pass<1, 0>();
-    } else {
-      if (newton)
-        repulsion_pass<0, 1>();
-      else
-        repulsion_pass<0, 0>();
-    }
-  }
-
-  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
-   optional pass (repulsion keyword only): boundary repulsion on approaching fluid particles
+   optional pass (repulsion keyword only): boundary repulsion on approaching
+fluid particles
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pass()
+template <int EVFLAG, int NEWTON_PAIR>
+void PairSPHQuinticViscous::repulsion_loop(int iifrom, int iito, double **const f)
 {
   const double *const *const x = atom->x;
-  double *const *const f = atom->f;
   const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
   const double *const mass = atom->mass;
   const int *const type = atom->type;
@@ -467,12 +555,11 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pas
   const int bbit = rep_groupbit;
   const double r0sq = repulsion.r0sq;
 
-  const int inum = lv.inum;
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
   int **const firstneigh = lv.firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const bool ib = (mask[i] & bbit) != 0;
     const int *const jlist = firstneigh[i];
@@ -504,44 +591,57 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHQuinticViscous::repulsion_pas
 }
 
 /* ----------------------------------------------------------------------
-   pressure of local and ghost atoms from their densities
+   pressure of atoms [ifrom, ito) (local and ghost) from their densities
 ------------------------------------------------------------------------- */
 
-void PairSPHQuinticViscous::pressure_pass()
+void PairSPHQuinticViscous::pressure_range(int ifrom, int ito)
 {
   const double *const rho = atom->rho;
   const int *const type = atom->type;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) pressure[i] = eos[type[i]].pressure(rho[i]);
+  for (int i = ifrom; i < ito; i++) pressure[i] = eos[type[i]].pressure(rho[i]);
 }
 
 /* ----------------------------------------------------------------------
-   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every boundary particle,
-   then its extrapolated velocity (veff) and density (atom->rho), sent to the ghosts
+   particle volumes m/rho of atoms [ifrom, ito) (local and ghost), for the
+strain-rate pass
 ------------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR> void PairSPHQuinticViscous::boundary_pass()
+void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
+{
+  const double *const rho = atom->rho;
+  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
+  const double *const mass = atom->mass;
+  const int *const type = atom->type;
+  for (int i = ifrom; i < ito; i++)
+    vol[i] = (rho[i] > 0.0) ? (rmass ? rmass[i] : mass[type[i]]) / rho[i] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every
+boundary particle into B (nall x NSUM, zeroed by the caller), then
+(boundary_extrapolate) its extrapolated velocity (veff) and density (atom->rho),
+sent to the ghosts
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR>
+void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
 {
   constexpr int NS = SPHDEM::AdamiBoundary::NSUM;
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
-  double *const rho = atom->rho;
+  const double *const rho = atom->rho;
   const int *const type = atom->type;
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + (NEWTON_PAIR ? atom->nghost : 0);
   const int ntp1 = atom->ntypes + 1;
   const QuinticKernel *const K = kern.data();
   const int bbit = bnd_groupbit;
 
-  if (nall > 0) memset(bsum[0], 0, sizeof(double) * (size_t) nall * NS);
-
-  const int inum = lv.inum;
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
   int **const firstneigh = lv.firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const bool ib = (mask[i] & bbit) != 0;
     const int *const jlist = firstneigh[i];
@@ -560,16 +660,27 @@ template <int NEWTON_PAIR> void PairSPHQuinticViscous::boundary_pass()
       const double W = k.W(sqrt(rsq));
       const double gdr = gvec[0] * delx + gvec[1] * dely + gvec[2] * delz;    // g . (x_i - x_j)
       if (ib)
-        SPHDEM::AdamiBoundary::add_fluid(bsum[i], W, v[j], pressure[j], rho[j], gdr);
+        SPHDEM::AdamiBoundary::add_fluid(B + (size_t) i * NS, W, v[j], pressure[j], rho[j], gdr);
       else if (NEWTON_PAIR || j < nlocal)
-        SPHDEM::AdamiBoundary::add_fluid(bsum[j], W, v[i], pressure[i], rho[i], -gdr);
+        SPHDEM::AdamiBoundary::add_fluid(B + (size_t) j * NS, W, v[i], pressure[i], rho[i], -gdr);
     }
   }
+}
 
+void PairSPHQuinticViscous::boundary_comm_reverse()
+{
   comm_stage = COMM_BSUM;
-  if (NEWTON_PAIR) comm->reverse_comm(this);
+  if (force->newton_pair) comm->reverse_comm(this);
+}
 
-  for (int i = 0; i < nlocal; i++) {
+void PairSPHQuinticViscous::boundary_extrapolate(int ifrom, int ito)
+{
+  const double *const *const v = atom->v;
+  double *const rho = atom->rho;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const int bbit = bnd_groupbit;
+  for (int i = ifrom; i < ito; i++) {
     if (mask[i] & bbit) {
       double rhow;
       SPHDEM::AdamiBoundary::finish(bsum[i], v[i], eos[type[i]], veff[i], rhow);
@@ -580,97 +691,145 @@ template <int NEWTON_PAIR> void PairSPHQuinticViscous::boundary_pass()
       veff[i][2] = v[i][2];
     }
   }
+}
+
+void PairSPHQuinticViscous::boundary_comm_forward()
+{
   comm_stage = COMM_VEFF;
   comm->forward_comm(this);
 }
 
 /* ----------------------------------------------------------------------
-   pass 1 (full viscosity only): SPH velocity gradient of every local atom, then its ghosts
+   pass 1 (full viscosity only): SPH velocity gradient of every local atom into
+G (nall x ngrad, zeroed by the caller); strain_rate_comm then sums and sends the
+ghosts'
 ------------------------------------------------------------------------- */
 
 template <int NEWTON_PAIR, int DIM>
-void PairSPHQuinticViscous::strain_rate_pass(const double *const *const v)
+void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int iifrom, int iito,
+                                             double *const G)
 {
   constexpr int NG = DIM * DIM;
-  const double *const *const x = atom->x;
-  const double *const rho = atom->rho;
-  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
-  const double *const mass = atom->mass;
+  const auto *const xx = (const vec3 *) atom->x[0];
+  const auto *const vv = (const vec3 *) v[0];
+  const double *const V = vol;    // m/rho of local and ghost atoms
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + (NEWTON_PAIR ? atom->nghost : 0);
   const int ntp1 = atom->ntypes + 1;
   const QuinticKernel *const K = kern.data();
-  double *const G = gradv[0];
 
-  memset(G, 0, sizeof(double) * (size_t) nall * NG);
-
-  const int inum = lv.inum;
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
   int **const firstneigh = lv.firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vi[3] = {v[i][0], v[i][1], v[i][2]};
-    const double voli = (rmass ? rmass[i] : mass[itype]) / rho[i];
+    const double xi = xx[i].x, yi = xx[i].y, zi = xx[i].z;
+    const double vi[3] = {vv[i].x, vv[i].y, vv[i].z};
+    const double voli = V[i];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
     double Gi[NG] = {0.0};
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    int *const pj = pair_j + pair_off[ii];
+    double *const pw = pair_w + pair_off[ii];
+    int npair = 0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = (DIM == 3) ? zi - x[j][2] : 0.0;
+      const double delx = xi - xx[j].x;
+      const double dely = yi - xx[j].y;
+      const double delz = (DIM == 3) ? zi - xx[j].z : 0.0;
       const double rsq = delx * delx + dely * dely + delz * delz;
       const int jtype = type[j];
       const QuinticKernel &k = Ki[jtype];
       if (rsq >= k.cutsq) continue;
       const double dWr = k.dW_over_r(sqrt(rsq));
+      pj[npair] = j;
+      pw[npair++] = dWr;
       const double g[3] = {delx * dWr, dely * dWr, delz * dWr};
-      const double vji[3] = {v[j][0] - vi[0], v[j][1] - vi[1], (DIM == 3) ? v[j][2] - vi[2] : 0.0};
-      const double volj = (rmass ? rmass[j] : mass[jtype]) / rho[j];
+      const double vji[3] = {vv[j].x - vi[0], vv[j].y - vi[1], (DIM == 3) ? vv[j].z - vi[2] : 0.0};
+      const double volj = V[j];
       SPHDEM::add_velgrad_pair<DIM>(Gi, volj, vji, g);
       if (NEWTON_PAIR || j < nlocal)
         SPHDEM::add_velgrad_pair<DIM>(G + (size_t) j * NG, voli, vji, g);
     }
+    pair_cnt[ii] = npair;
     double *Go = G + (size_t) i * NG;
     for (int c = 0; c < NG; c++) Go[c] += Gi[c];
   }
+}
 
+/* ----------------------------------------------------------------------
+   room for the pairs the strain-rate pass finds inside the cutoff: list entry
+ii owns pair_j/pair_w from pair_off[ii] (the running sum of the list's neighbour
+counts)
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::pair_cache_setup()
+{
+  const int inum = lv.inum;
+  if (inum > maxpair_i) {
+    maxpair_i = inum;
+    memory->destroy(pair_off);
+    memory->destroy(pair_cnt);
+    memory->create(pair_off, maxpair_i, "pair:pair_off");
+    memory->create(pair_cnt, maxpair_i, "pair:pair_cnt");
+  }
+  bigint n = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    pair_off[ii] = n;
+    n += lv.numneigh[lv.ilist[ii]];
+  }
+  if (n > maxpair) {
+    maxpair = n + n / 8;
+    memory->destroy(pair_j);
+    memory->destroy(pair_w);
+    memory->create(pair_j, maxpair, "pair:pair_j");
+    memory->create(pair_w, maxpair, "pair:pair_w");
+  }
+}
+
+void PairSPHQuinticViscous::strain_rate_comm()
+{
   comm_stage = COMM_EPS;
-  if (NEWTON_PAIR) comm->reverse_comm(this);
+  if (force->newton_pair) comm->reverse_comm(this);
   comm->forward_comm(this);
 }
 
 /* ----------------------------------------------------------------------
-   per-atom pressure and sigma/rho^2 for local and ghost atoms
+   per-atom pressure and the record the force pass reads, for atoms [ifrom, ito)
+(local and ghost): sigma/rho^2 (ncomp values with full viscosity, else 1),
+1/rho, mass
 ------------------------------------------------------------------------- */
 
-template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
+template <int DIM> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
 {
   constexpr int NC = SymTensor<DIM>::N;
   const double *const rho = atom->rho;
+  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
+  const double *const mass = atom->mass;
   const int *const type = atom->type;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) {
+  const bool full = full_viscosity();
+  const int nc = full ? NC : 1;
+  const int nr = nc + 2;
+  for (int i = ifrom; i < ito; i++) {
     const int itype = type[i];
     const double p = eos[itype].pressure(rho[i]);
     pressure[i] = p;
+    double *const rec = sfac + (size_t) i * nr;
+    rec[nc + 1] = rmass ? rmass[i] : mass[itype];
     if (!(rho[i] > 0.0)) {    // a particle outside every SPH sum (e.g. a DEM-coupled one)
-      const int nc = (mode == VISC_FULL || mode == VISC_FULL_STAB) ? NC : 1;
-      for (int c = 0; c < nc; c++) sfac[(size_t) i * nc + c] = 0.0;
+      for (int c = 0; c <= nc; c++) rec[c] = 0.0;
       continue;
     }
-    if (mode == VISC_FULL || mode == VISC_FULL_STAB) {
+    rec[nc] = 1.0 / rho[i];
+    if (full) {
       SPHDEM::strain_from_velgrad<DIM>(eps[i], gradv[i], trace_factor);
-      SPHDEM::stress_over_rhosq<DIM>(sfac + (size_t) i * NC, p, mu[itype], eps[i], rho[i]);
+      SPHDEM::stress_over_rhosq<DIM>(rec, p, mu[itype], eps[i], rho[i]);
     } else {
-      sfac[i] = -p / (rho[i] * rho[i]);
+      rec[0] = -p / (rho[i] * rho[i]);
     }
   }
 }
@@ -680,17 +839,19 @@ template <int DIM> void PairSPHQuinticViscous::stress_pass(int mode)
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
-void PairSPHQuinticViscous::eval(const double *const *const v)
+void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int iito,
+                                 double **const f, double *const drho)
 {
   constexpr bool FULL = (VISC == VISC_FULL) || (VISC == VISC_FULL_STAB);
   constexpr int NC = FULL ? SymTensor<DIM>::N : 1;
-  const double *const *const x = atom->x;
-  double *const *const f = atom->f;
+  constexpr int NR = NC + 2;    // per-atom record: sigma/rho^2 (NC), 1/rho, mass
+  // flat views of the per-atom 3-vectors (one load less per access than double
+  // **)
+  const auto *const xx = (const vec3 *) atom->x[0];
+  const auto *const vv = (const vec3 *) v[0];
+  auto *const ff = (vec3 *) f[0];
+  const double *const gv = gradv ? gradv[0] : nullptr;
   const double beta = stab_beta;
-  const double *const rho = atom->rho;
-  double *const drho = atom->drho;
-  const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
-  const double *const mass = atom->mass;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
@@ -698,43 +859,50 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
   const double *const S = sfac;
   const double *const muv = mu.data();
 
-  const int inum = lv.inum;
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
   int **const firstneigh = lv.firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const double rhoi = rho[i];
-    const double *const Si = S + (size_t) i * NC;
+    const double xi = xx[i].x, yi = xx[i].y, zi = xx[i].z;
+    const double vxi = vv[i].x, vyi = vv[i].y, vzi = vv[i].z;
+    const double *const Si = S + (size_t) i * NR;
+    const double irhoi = Si[NC], mi = Si[NC + 1];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    // with full viscosity the strain-rate pass left the pairs inside the cutoff
+    // and their kernel gradients (pair_j, pair_w); otherwise the neighbour list
+    // and the kernel here
+    const int *const jlist = FULL ? pair_j + pair_off[ii] : firstneigh[i];
+    const double *const wlist = FULL ? pair_w + pair_off[ii] : nullptr;
+    const int jnum = FULL ? pair_cnt[ii] : numneigh[i];
 
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = (DIM == 3) ? zi - x[j][2] : 0.0;
-      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int j = FULL ? jlist[jj] : jlist[jj] & NEIGHMASK;
+      const double delx = xi - xx[j].x;
+      const double dely = yi - xx[j].y;
+      const double delz = (DIM == 3) ? zi - xx[j].z : 0.0;
       const int jtype = type[j];
-      const QuinticKernel &k = Ki[jtype];
-      if (rsq >= k.cutsq) continue;
-      const double dWr = k.dW_over_r(sqrt(rsq));
-      const double mj = rmass ? rmass[j] : mass[jtype];
+      double dWr;
+      if (FULL) {
+        dWr = wlist[jj];
+      } else {
+        const double rsq = delx * delx + dely * dely + delz * delz;
+        const QuinticKernel &k = Ki[jtype];
+        if (rsq >= k.cutsq) continue;
+        dWr = k.dW_over_r(sqrt(rsq));
+      }
+      const double *const Sj = S + (size_t) j * NR;
+      const double mj = Sj[NC + 1];
       const double mimj = mi * mj;
       const double gx = delx * dWr, gy = dely * dWr, gz = delz * dWr;
-      const double vijx = vxi - v[j][0], vijy = vyi - v[j][1];
-      const double vijz = (DIM == 3) ? vzi - v[j][2] : 0.0;
+      const double vijx = vxi - vv[j].x, vijy = vyi - vv[j].y;
+      const double vijz = (DIM == 3) ? vzi - vv[j].z : 0.0;
       const double vdotg = vijx * gx + vijy * gy + vijz * gz;
 
       double fx, fy, fz;
-      const double *const Sj = S + (size_t) j * NC;
       if (FULL) {
         double Ssum[NC], t[3];
         for (int c = 0; c < NC; c++) Ssum[c] = Si[c] + Sj[c];
@@ -746,8 +914,9 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
         if (VISC == VISC_FULL_STAB) {
           const double vij[3] = {vijx, vijy, vijz}, xij[3] = {delx, dely, delz};
           double res[3];
-          SPHDEM::velgrad_residual<DIM>(res, vij, gradv[i], gradv[j], xij);
-          const double fv = beta * mimj * (muv[itype] + muv[jtype]) / (rhoi * rho[j]) * dWr;
+          SPHDEM::velgrad_residual<DIM>(res, vij, gv + (size_t) i * DIM * DIM,
+                                        gv + (size_t) j * DIM * DIM, xij);
+          const double fv = beta * mimj * (muv[itype] + muv[jtype]) * irhoi * Sj[NC] * dWr;
           fx += fv * res[0];
           fy += fv * res[1];
           if (DIM == 3) fz += fv * res[2];
@@ -758,7 +927,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
         fy = fp * gy;
         fz = fp * gz;
         if (VISC == VISC_MORRIS) {
-          const double fv = mimj * (muv[itype] + muv[jtype]) / (rhoi * rho[j]) * dWr;
+          const double fv = mimj * (muv[itype] + muv[jtype]) * irhoi * Sj[NC] * dWr;
           fx += fv * vijx;
           fy += fv * vijy;
           fz += fv * vijz;
@@ -770,16 +939,16 @@ void PairSPHQuinticViscous::eval(const double *const *const v)
       fzi += fz;
       drhoi += mj * vdotg;
       if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        if (DIM == 3) f[j][2] -= fz;
+        ff[j].x -= fx;
+        ff[j].y -= fy;
+        if (DIM == 3) ff[j].z -= fz;
         drho[j] += mi * vdotg;
       }
       if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    if (DIM == 3) f[i][2] += fzi;
+    ff[i].x += fxi;
+    ff[i].y += fyi;
+    if (DIM == 3) ff[i].z += fzi;
     drho[i] += drhoi;
   }
 }
@@ -957,7 +1126,8 @@ void *PairSPHQuinticViscous::extract(const char *str, int &dimension)
   return nullptr;
 }
 
-// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt order)
+// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt
+// order)
 void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 {
   if (strcmp(str, "pressure") == 0) {
@@ -974,8 +1144,14 @@ void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 
 double PairSPHQuinticViscous::memory_usage()
 {
-  double bytes = (double) nmax * (2 * ncomp + ngrad + 1) * sizeof(double);
-  if (bnd_mode == BND_ADAMI)
-    bytes += (double) nmax * (3 + SPHDEM::AdamiBoundary::NSUM) * sizeof(double);
-  return bytes;
+  // what grow_peratom() made: pressure and sfac always, the strain rate with
+  // full viscosity, the boundary sums with boundary adami (accumulators once
+  // per thread)
+  const bool full = (layout_have & 1) != 0;
+  const bool adami = (layout_have & 2) != 0;
+  double per_atom = 1.0 + (full ? ncomp : 1) + 2;
+  if (full) per_atom += ncomp + 1 + (double) ngrad * nthr_alloc;
+  if (adami) per_atom += 3 + (double) SPHDEM::AdamiBoundary::NSUM * nthr_alloc;
+  return (double) nmax * per_atom * sizeof(double) + (double) maxpair_i * 2 * sizeof(bigint) +
+      (double) maxpair * (sizeof(int) + sizeof(double));
 }

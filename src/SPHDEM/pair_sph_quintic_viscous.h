@@ -55,7 +55,8 @@ class PairSPHQuinticViscous : public Pair {
   const SPHDEM::TaitEOS &eos_of(int itype) const { return eos[itype]; }
   double mu_of(int itype) const { return mu[itype]; }
   double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
-  // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a virtual DEM type
+  // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a
+  // virtual DEM type
   bool has_material(int itype) const { return material_set[itype] != 0; }
   // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or
   // sph-dem/coupled), or null
@@ -86,16 +87,19 @@ class PairSPHQuinticViscous : public Pair {
   int nmax;
   double **eps;        // strain-rate tensor, nmax x ncomp (Voigt)
   double **gradv;      // SPH velocity gradient G^ab = dv^b/dx^a, nmax x ngrad
-  double *sfac;        // sigma/rho^2: ncomp per atom (FULL) or 1 (NONE, MORRIS)
+  double *sfac;        // per atom: sigma/rho^2 (ncomp values (FULL) or 1), 1/rho, mass
+  double *vol;         // per atom m/rho (FULL)
   double *pressure;    // p, for output
   double **veff;       // velocity seen by the SPH sums (BND_ADAMI: extrapolated on walls)
   double **bsum;       // Shepard sums of boundary particles (BND_ADAMI)
   int ncomp, ngrad;
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
   int comm_stage;      // which array pack_*_comm moves
+  int layout_have;     // which per-atom arrays grow_peratom() made (options,
+                       // threads)
 
-  // the pairs and masses the SPH passes see: the whole neighbour list and the atoms' masses
-  // here; pair sph-dem/coupled narrows both
+  // the pairs and masses the SPH passes see: the whole neighbour list and the
+  // atoms' masses here; pair sph-dem/coupled narrows both
   struct ListView {
     int inum;
     int *ilist, *numneigh, **firstneigh;
@@ -103,16 +107,56 @@ class PairSPHQuinticViscous : public Pair {
   const double *pmass;    // per-atom mass for the SPH sums, or null for per-type masses
   virtual void select_pairs();
 
+  // copies of the per-atom accumulators gradv and bsum: 1 here, the thread
+  // count in the OpenMP variant (copy t starts at row t * nall; LAMMPS's
+  // per-thread layout)
+  int nthr_alloc;
+  // the pairs inside the cutoff and their kernel gradients (1/r) dW/dr, found
+  // by the strain-rate pass and reused by the force pass (full viscosity: one
+  // kernel evaluation per pair and step)
+  int maxpair_i;
+  bigint maxpair;
+  bigint *pair_off;
+  int *pair_cnt;
+  int *pair_j;
+  double *pair_w;
+  void pair_cache_setup();
+
   void allocate();
   void grow_peratom();
   void set_material(int, double, double, double, int);
 
-  void pressure_pass();
-  template <int EVFLAG, int NEWTON_PAIR> void repulsion_pass();
-  template <int NEWTON_PAIR> void boundary_pass();
-  template <int NEWTON_PAIR, int DIM> void strain_rate_pass(const double *const *);
-  template <int DIM> void stress_pass(int);
-  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM> void eval(const double *const *);
+  // The passes, each over a range of atoms, so that compute() and the OpenMP
+  // variant share them. Neighbour passes take the list range [iifrom, iito) and
+  // the accumulators they add to.
+  void pressure_range(int ifrom, int ito);
+  void volume_range(int ifrom, int ito);
+  void boundary_range(int iifrom, int iito, double *B);
+  void boundary_extrapolate(int ifrom, int ito);
+  void strain_rate_range(const double *const *v, int iifrom, int iito, double *G);
+  void stress_range(int ifrom, int ito);
+  void eval_range(int evflag_, const double *const *v, int iifrom, int iito, double **f,
+                  double *drho);
+  void repulsion_range(int evflag_, int iifrom, int iito, double **f);
+  // number of doubles per atom that boundary_range / strain_rate_range
+  // accumulate
+  int nsum_boundary() const;
+  // communication between the passes (called once, outside any threaded region)
+  void boundary_comm_reverse();
+  void boundary_comm_forward();
+  void strain_rate_comm();
+  // the velocities the sums see: the atoms' own, or with extrapolated wall
+  // velocities
+  const double *const *sum_velocities() const;
+  bool full_viscosity() const { return visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB; }
+
+  template <int EVFLAG, int NEWTON_PAIR> void repulsion_loop(int, int, double **);
+  template <int NEWTON_PAIR> void boundary_loop(int, int, double *);
+  template <int NEWTON_PAIR, int DIM>
+  void strain_rate_loop(const double *const *, int, int, double *);
+  template <int DIM> void stress_loop(int, int);
+  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
+  void eval(const double *const *, int, int, double **, double *);
 };
 
 }    // namespace LAMMPS_NS
