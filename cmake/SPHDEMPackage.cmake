@@ -94,6 +94,16 @@ message(STATUS "SPHDEM: in-tree package from ${SPHDEM_SOURCE_DIR} (style headers
 
 file(GLOB SPHDEM_SOURCES CONFIGURE_DEPENDS "${SPHDEM_SOURCE_DIR}/[^.]*.cpp")
 list(FILTER SPHDEM_SOURCES EXCLUDE REGEX "/sphdem_plugin\\.cpp$")
+# the /omp variants need LAMMPS's OPENMP package (-D PKG_OPENMP=on); without it, neither their
+# sources nor their style headers
+if(NOT PKG_OPENMP)
+  list(FILTER SPHDEM_SOURCES EXCLUDE REGEX "_omp\\.cpp$")
+  foreach(_kind PAIR FIX)
+    get_property(_hl GLOBAL PROPERTY ${_kind})
+    list(FILTER _hl EXCLUDE REGEX "^${SPHDEM_SOURCE_DIR}/.*_omp\\.h$")
+    set_property(GLOBAL PROPERTY ${_kind} "${_hl}")
+  endforeach()
+endif()
 
 function(sphdem_add_package_to_lammps)
   if(NOT TARGET lammps)

@@ -24,7 +24,7 @@ set(SPHDEM_TEST_ENV
   "OMPI_MCA_rmaps_base_oversubscribe=1"
   ${SPHDEM_SANITIZE_ENV})
 
-foreach(t plugin sph_pair dem coupled fuzz)
+foreach(t plugin sph_pair dem coupled fuzz omp)
   add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_lammps_${t} PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)
   target_include_directories(test_lammps_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")

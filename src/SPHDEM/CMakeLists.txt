@@ -8,11 +8,23 @@ set(SPHDEM_STYLE_SOURCES
   fix_wall_dem.cpp
   pair_sph_dem_coupled.cpp
   fix_stability_guard.cpp)
+# /omp variants (LAMMPS OPENMP package conventions), when LAMMPS has the OPENMP package; our
+# pinned LAMMPS build always does (cmake/SPHDEMLammps.cmake)
+set(SPHDEM_OMP_SOURCES pair_sph_quintic_viscous_omp.cpp)
+option(SPHDEM_OMP "Build the /omp variants of the SPHDEM styles (needs LAMMPS with OPENMP)" ON)
+if(SPHDEM_OMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  list(APPEND SPHDEM_STYLE_SOURCES ${SPHDEM_OMP_SOURCES})
+endif()
 
 add_library(sphdemplugin MODULE sphdem_plugin.cpp ${SPHDEM_STYLE_SOURCES})
 target_include_directories(sphdemplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                                 "${LAMMPS_HEADER_DIR}/OPENMP")
 target_link_libraries(sphdemplugin PRIVATE lammps)
+if(SPHDEM_OMP)
+  target_compile_definitions(sphdemplugin PRIVATE SPHDEM_OMP LMP_OPENMP)
+  target_link_libraries(sphdemplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
 target_compile_options(sphdemplugin PRIVATE -Wall -Wextra)
 # -DSPHDEM_SANITIZE=ON: AddressSanitizer + UBSan (cmake/SPHDEMSanitize.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/SPHDEMSanitize.cmake)

@@ -56,7 +56,11 @@ action () {
 
 for file in *.cpp *.h; do
   test "${file}" = "sphdem_plugin.cpp" && continue
-  test -f ${file} && action $file
+  case "${file}" in
+    # /omp variants only with the OPENMP package installed (make yes-openmp)
+    *_omp.cpp|*_omp.h) test -f ${file} && action $file thr_omp.h ;;
+    *) test -f ${file} && action $file ;;
+  esac
 done
 
 # edit Makefile.package: the header-only physics/ stays in src/SPHDEM/physics; compiles run

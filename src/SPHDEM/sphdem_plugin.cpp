@@ -1,7 +1,8 @@
 /* ----------------------------------------------------------------------
    SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
    Plugin entry point: registers every SPHDEM style with LAMMPS.
-   Autoloaded when this file (sphdemplugin.so) is in a directory of LAMMPS_PLUGIN_PATH.
+   Autoloaded when this file (sphdemplugin.so) is in a directory of
+LAMMPS_PLUGIN_PATH.
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
@@ -14,6 +15,9 @@
 #include "pair_dem_latticebond.h"
 #include "pair_sph_dem_coupled.h"
 #include "pair_sph_quintic_viscous.h"
+#if defined(SPHDEM_OMP)
+#include "pair_sph_quintic_viscous_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -22,6 +26,12 @@ Pair *sph_quintic_viscous_creator(LAMMPS *lmp)
 {
   return new PairSPHQuinticViscous(lmp);
 }
+#if defined(SPHDEM_OMP)
+Pair *sph_quintic_viscous_omp_creator(LAMMPS *lmp)
+{
+  return new PairSPHQuinticViscousOMP(lmp);
+}
+#endif
 Fix *sph_predcorr_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSPHPredCorr(lmp, argc, argv);
@@ -62,6 +72,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_quintic_viscous_creator;
   (*register_plugin)(&plugin, lmp);
 
+#if defined(SPHDEM_OMP)
+  plugin.style = "pair";
+  plugin.name = "sph/quintic/viscous/omp";
+  plugin.info = "SPHDEM sph/quintic/viscous on OpenMP threads (package omp, -sf omp)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_quintic_viscous_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
+
   plugin.style = "fix";
   plugin.name = "sph/predcorr";
   plugin.info = "SPHDEM predictor-corrector for SPH x, v, rho (KAU13 eq. 9-10)";
@@ -76,13 +94,15 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "pair";
   plugin.name = "sph-dem/coupled";
-  plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type pair (KAU13 sec. 2.3)";
+  plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type "
+                "pair (KAU13 sec. 2.3)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_dem_coupled_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "wall/dem";
-  plugin.info = "SPHDEM planar elastic walls, displacement or force controlled (KAU13 eq. 18)";
+  plugin.info = "SPHDEM planar elastic walls, displacement or force controlled "
+                "(KAU13 eq. 18)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_dem_creator;
   (*register_plugin)(&plugin, lmp);
 

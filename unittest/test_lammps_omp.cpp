@@ -1,0 +1,182 @@
+// The OpenMP variant pair sph/quintic/viscous/omp against the plain style
+// (issue 7): the same scene run serially and on 2 threads (package omp 2,
+// suffix omp) must give the same state to round-off. The threads split the
+// neighbour list and sum per-thread copies of the forces, density rates,
+// velocity gradients and boundary sums, so only the order of additions differs.
+// Scenes cover every pass: boundary adami (pass 0), full viscosity with the
+// stabiliser (pass 1 and its communication), Morris, repulsion, newton on and
+// off, 2D and 3D; and both virial paths (f.r for the thermo pressure; per-atom
+// virials, which run the serial passes).
+
+#include "lammps_fixture.h"
+
+#include "comm.h"
+#include "compute.h"
+#include "force.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+using SPHDEMTest::Lammps;
+
+namespace {
+
+constexpr double DX = 1.0e-4;
+
+struct Opts {
+  std::string pair;      // pair_style arguments
+  std::string newton;    // on | off
+  int dim;
+  bool paper_walls;
+};
+
+// a channel (2D) or a box (3D) of fluid over and under wall rows, with a
+// disturbed shear flow and density field so that every term of every pass is
+// non-zero
+std::vector<std::string> scene(const Opts &o)
+{
+  const int nx = 10, ny = 12, nz = (o.dim == 3) ? 6 : 1;
+  const double zlo = (o.dim == 3) ? 0.0 : -0.5 * DX, zhi = (o.dim == 3) ? nz * DX : 0.5 * DX;
+  std::vector<std::string> c = {
+      "units si",
+      fmt::format("dimension {}", o.dim),
+      "atom_style sph",
+      "atom_modify map array",
+      "boundary p f p",
+      fmt::format("newton {}", o.newton),
+      "comm_modify vel yes",
+      fmt::format("neighbor {} bin", 0.3 * DX),
+      "neigh_modify every 1 delay 0 check yes",
+      fmt::format("region box block 0 {} {} {} {} {}", nx * DX, -3 * DX, (ny + 3) * DX, zlo, zhi),
+      "create_box 2 box",
+      fmt::format("lattice {} {} origin 0.5 0.5 {}", o.dim == 3 ? "sc" : "sq", DX,
+                  o.dim == 3 ? 0.5 : 0.0),
+      fmt::format("region fl block INF INF 0 {} INF INF units box", ny * DX),
+      fmt::format("region wl block INF INF 0 {} INF INF units box side out", ny * DX),
+      "create_atoms 1 region fl",
+      "create_atoms 2 region wl",
+      "group fluid type 1",
+      "group wall type 2",
+      fmt::format("mass * {}", 1000.0 * std::pow(DX, o.dim)),
+      "set group all sph/rho 1000.0",
+      "variable r atom 1000.0*(1.0+0.004*sin(31400.0*x+0.3)*cos(21000.0*y))",
+      "set group fluid sph/rho v_r",
+      "variable vx atom 0.01*y/0.0012+0.002*sin(62800.0*y)",
+      "variable vy atom 0.003*sin(62800.0*x)*sin(31400.0*y)",
+      "variable vz atom 0.001*cos(62800.0*x)",
+      fmt::format("velocity fluid set v_vx v_vy {} units box", o.dim == 3 ? "v_vz" : "0.0"),
+      "pair_style sph/quintic/viscous " + o.pair,
+      fmt::format("pair_coeff * * 1000.0 1.0 2.0e-3 {}", DX),
+      "fix body fluid gravity 50.0 vector 1 0 0",
+      "fix flow fluid sph/predcorr check none"};
+  if (o.paper_walls) c.emplace_back("fix bnd wall sph/predcorr move no check none");
+  c.emplace_back("timestep 2.0e-7");
+  c.emplace_back("compute p all pressure NULL virial");
+  c.emplace_back("thermo_style custom step c_p");
+  c.emplace_back("thermo 10");
+  return c;
+}
+
+struct State {
+  std::map<int, std::vector<double>> a;    // id -> x, v, rho
+  double pressure;
+  std::string style;
+};
+
+State run(const Opts &o, bool omp, const std::vector<std::string> &extra = {}, int nsteps = 40)
+{
+  Lammps L;
+  if (omp) L.cmds({"package omp 2", "suffix omp"});
+  L.cmds(scene(o));
+  L.cmds(extra);
+  L.cmd(fmt::format("run {}", nsteps));
+  State s;
+  s.style = L.lmp->force->pair_style;
+  auto *atom = L.atom();
+  for (int i = 0; i < atom->nlocal; i++)
+    s.a[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->v[i][0],
+                         atom->v[i][1], atom->v[i][2], atom->rho[i]};
+  s.pressure = L.eval("c_p");
+  return s;
+}
+
+// largest difference per quantity, relative to the quantity's range: x to the
+// spacing, v to the largest speed, rho to rho0
+void expect_same(const State &ref, const State &thr, double tol)
+{
+  ASSERT_EQ(ref.a.size(), thr.a.size());
+  double vmax = 0.0;
+  for (const auto &p : ref.a)
+    vmax = std::max(vmax,
+                    std::sqrt(p.second[3] * p.second[3] + p.second[4] * p.second[4] +
+                              p.second[5] * p.second[5]));
+  double dx = 0.0, dv = 0.0, dr = 0.0;
+  for (const auto &p : ref.a) {
+    const auto &q = thr.a.at(p.first);
+    for (int k = 0; k < 3; k++) dx = std::max(dx, std::fabs(p.second[k] - q[k]) / DX);
+    for (int k = 3; k < 6; k++) dv = std::max(dv, std::fabs(p.second[k] - q[k]) / vmax);
+    dr = std::max(dr, std::fabs(p.second[6] - q[6]) / 1000.0);
+  }
+  EXPECT_LT(dx, tol);
+  EXPECT_LT(dv, tol);
+  EXPECT_LT(dr, tol);
+  EXPECT_NEAR(ref.pressure, thr.pressure, tol * std::fabs(ref.pressure));
+  // the run changed the state: the comparison is not between two copies of the
+  // start
+  EXPECT_GT(vmax, 0.0);
+}
+
+// round-off only: 40 steps of a smooth flow amplify summation-order differences
+// (1e-16) by far less than 1e6
+constexpr double TOL = 1.0e-10;
+
+}    // namespace
+
+TEST(OMP, FullAdamiNewtonOn)
+{
+  const Opts o{"viscosity full boundary adami wall gravity 50.0 0 0", "on", 2, false};
+  const State ref = run(o, false), thr = run(o, true);
+  EXPECT_EQ(ref.style, "sph/quintic/viscous");
+  EXPECT_EQ(thr.style, "sph/quintic/viscous/omp");
+  expect_same(ref, thr, TOL);
+}
+
+TEST(OMP, FullAdamiNewtonOff)
+{
+  const Opts o{"viscosity full boundary adami wall gravity 50.0 0 0", "off", 2, false};
+  expect_same(run(o, false), run(o, true), TOL);
+}
+
+TEST(OMP, MorrisPaperWallsNewtonOff)
+{
+  const Opts o{"viscosity morris", "off", 2, true};
+  expect_same(run(o, false), run(o, true), TOL);
+}
+
+TEST(OMP, FullLiteralRepulsionNewtonOn)
+{
+  const Opts o{"viscosity full stabilize 0 repulsion wall 1.0 1.0e-4", "on", 2, true};
+  expect_same(run(o, false), run(o, true), TOL);
+}
+
+TEST(OMP, Full3DAdami)
+{
+  const Opts o{"boundary adami wall gravity 50.0 0 0", "on", 3, false};
+  expect_same(run(o, false), run(o, true), TOL);
+}
+
+// a per-atom virial makes the omp style run the serial passes on those steps:
+// still the same
+TEST(OMP, PerAtomVirialSteps)
+{
+  const Opts o{"viscosity full boundary adami wall gravity 50.0 0 0", "on", 2, false};
+  const std::vector<std::string> extra = {"compute sa all stress/atom NULL virial",
+                                          "compute ssum all reduce sum c_sa[1]",
+                                          "thermo_style custom step c_p c_ssum"};
+  expect_same(run(o, false, extra), run(o, true, extra), TOL);
+}
