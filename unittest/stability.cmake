@@ -5,7 +5,7 @@
 #                         while its state is finite), apart from the known violations listed in
 #                         sweep.py (KNOWN) and examples/stability/README.md
 #   stability.long_quick  long_runs.py --quick --check: one long run per family at the limit
-#                         (6e4 steps for the Taylor-Green runs and 2e4 for the others here, 1e5 in
+#                         (6e4 steps for the Taylor-Green runs, 2.8e4 for the coupled one and 2e4 for the others here, 1e5 in
 #                         the full mode): mass, momentum, energy budget, with the known failures
 #                         of long_runs.py (KNOWN)
 # Included from unittest/CMakeLists.txt (SPHDEM_TEST_ENV, SPHDEM_PYTHON).

@@ -4,7 +4,9 @@
     long_runs.py [--quick] [--jobs 2] [--lmp build/lmp] [--out DIR] [--results DIR] [--check]
 
 One run per scenario, each at dt = the predicted limit (fdt 1, see sweep.py; sph_tg_half at 0.5)
-for 1e5 steps (--quick: 6e4 for the Taylor-Green runs, 2e4 for the others) with fix
+for 1e5 steps (--quick: 6e4 for the Taylor-Green runs, 2.8e4 for the coupled one, 2e4 for the
+others; the coupled run at its damped plate-bond limit, 1.80e-6 s, needs 0.05 s for its y-momentum
+transient to settle below py_rel_end) with fix
 stability/guard (N 100) active, from the probe decks of this folder:
 
   sph_tg        in.sph_tg: periodic Taylor-Green, N 16, mu 1e-3, c0 30 (CFL-limited)
@@ -14,7 +16,10 @@ stability/guard (N 100) active, from the probe decks of this folder:
   coupled       in.coupled_column: fluid column on a bonded plate on a wall, gravity
 
 Measured (long_runs.csv, one row per quantity; long_runs.png):
-  every run   total mass and atom count (relative change), the run finishes unguarded
+  every run   total mass and atom count (relative change), non-finite values in its thermo output and
+              history (none allowed); the run finishes without a guard error, except the runs of
+              CAUGHT, which must be stopped by the guard on the quantity named there while every
+              output is still finite (caught, not blown up)
   sph_tg      total momentum / (M U) (periodic: round-off), mean density drift, the KE decay
               rate against 4 nu k^2, KE/KE_exact at the end, the largest step-to-step KE growth,
               and the energy budget KE + E_el + W_visc - (KE + E_el)(0), relative to KE(0), with
@@ -52,13 +57,14 @@ RUNS = {
                     (100000, 60000)),
     'sph_channel': ('in.sph_channel', {'N': 20, 'mu': 1e-3, 'c0': 1.0, 'F': 2e-4}, 1.0, (100000, 20000)),
     'dem_lattice': ('in.dem_lattice', {'zeta': 0.0, 'V': 1e-3}, 1.0, (100000, 20000)),
-    'coupled': ('in.coupled_column', {'N': 20, 'mu': 1e-3, 'cfac': 20}, 1.0, (100000, 20000)),
+    'coupled': ('in.coupled_column', {'N': 20, 'mu': 1e-3, 'cfac': 20}, 1.0, (100000, 28000)),
 }
 
 # (run, quantity): largest allowed value of |quantity| (quantities not listed: reported only)
 BOUNDS = {
     ('*', 'mass_rel_change'): 1e-14,
     ('*', 'natoms_change'): 0,
+    ('*', 'nonfinite_values'): 0,
     ('sph_tg', 'momentum_rel'): 1e-10,
     ('sph_tg', 'rhomean_change_max'): 1e-5,
     ('sph_tg', 'decay_rate_err'): 0.05,
@@ -141,11 +147,22 @@ def analyse(name, d, rc, wall, v):
         res['guard_value'] = float(g.group(5))
         if g.group(6):
             res['guard_bound'] = float(g.group(6))
+    # caught, not blown up: every thermo value and every history row up to the stop is finite
+    nonfinite = 0
+    for l in log.splitlines():
+        t = l.split()
+        if t and t[0].isdigit() and len(t) > 1:
+            try:
+                vals = [float(x) for x in t]
+            except ValueError:
+                continue
+            nonfinite += sum(not math.isfinite(x) for x in vals)
     dtline = [l for l in log.splitlines() if l.startswith('STAB timestep')]
     res['dt'] = float(dtline[-1].split()[2]) if dtline else float('nan')
     if not os.path.exists(os.path.join(d, 'history.dat')):
         return res, None
     h = loadhist(d)
+    res['nonfinite_values'] = nonfinite + int(np.sum(~np.isfinite(h)))
     t = h[:, 0]
     res['steps'] = int(round(t[-1] / res['dt'])) if res['dt'] > 0 else 0
     res['t_end'] = t[-1]
@@ -265,7 +282,7 @@ def plot(hists, path, runs):
         a.plot(h[:, 0], h[:, 5] / (M * 9.81), lw=0.7, label='wall load / weight')
         a.set_ylim(0.9, 1.1)
         a.set_xlabel('t (s)')
-        a.set_title('column on plate, dt = wall limit', fontsize=9)
+        a.set_title('column on plate, dt = DEM limit (damped plate bonds)', fontsize=9)
         a.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -274,7 +291,7 @@ def plot(hists, path, runs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--quick', action='store_true', help='2e4 steps per run (ctest)')
+    ap.add_argument('--quick', action='store_true', help='fewer steps per run (6e4, 2.8e4 or 2e4; ctest)')
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--lmp', default=os.path.join(HERE, '..', '..', 'build', 'lmp'))
     ap.add_argument('--out', default='.')
@@ -302,8 +319,15 @@ def main():
             res, h = analyse(name, d, rc, wall, v)
             if h is not None:
                 hists[name] = h
-            if not res['finished'] and name in CAUGHT and res.get('guard_quantity') == CAUGHT[name][0]:
-                print('%s: CAUGHT by fix stability/guard at step %d: %s = %.6g > %.6g (expected)'
+            caught = (not res['finished'] and name in CAUGHT and res.get('guard_quantity') == CAUGHT[name][0])
+            if caught and (not math.isfinite(res['guard_value']) or res.get('nonfinite_values', 1) != 0):
+                ok = False
+                print('%s: BLOWN UP: stopped by the guard on %s = %s, with %s non-finite values in its '
+                      'thermo output and history' % (name, res['guard_quantity'], res['guard_value'],
+                                                     res.get('nonfinite_values', 'no history, so unknown')))
+            elif caught:
+                print('%s: CAUGHT, not blown up, by fix stability/guard at step %d: %s = %.6g > %.6g, every '
+                      'thermo value and history row finite (expected)'
                       % (name, res['guard_step'], res['guard_quantity'], res['guard_value'],
                          res.get('guard_bound', float('nan'))))
                 known_seen.add((name, 'caught'))

@@ -10,9 +10,14 @@ polydispersity, guard interval). The predicted limit is
 
   SPH      the smallest of the limits that fix sph/predcorr prints at setup
            ("fix sph/predcorr: timestep ..., limits: CFL ..., viscous ..., force ...");
-  DEM      0.2 sqrt(m_min/k_max) (the deck prints it: "STAB limits dem ...");
-  coupled  the smallest of the SPH limits and the DEM limits of the plate bonds, the wall and
-           the SPH-DEM contact.
+  DEM      0.2 sqrt(m_min/k_max) (sqrt(1 + zeta^2) - zeta), zeta the bonds' damping ratio (the
+           deck prints it: "STAB limits dem ...");
+  coupled  the smallest of the SPH limits and the DEM limits of the plate bonds (damped, zeta
+           0.5), the wall and the SPH-DEM contact (damped, zeta 0.5).
+The DEM limit of the bonds is the one that pair dem/latticebond computes and prints at setup
+("pair dem/latticebond: timestep ..., DEM limit ... (types i j)", TimestepLimits::dem_damped);
+--check asserts that the deck's limit equals it to the 4 digits printed, and that the pair style
+warned exactly on the runs above it.
 
 Every run has fix stability/guard (interval guardN, density bound 0.05 on SPH particles, a
 region where that makes sense) and fix sph/predcorr check warn. Each run is classified from its
@@ -88,11 +93,9 @@ PANELS = [
 ]
 
 # Known violations of the claims (README.md "Findings"): (claim, predicate on a row, reason)
+# (The former KNOWN #1, damped lattices with zeta > 1 unstable at or below the undamped DEM limit
+# 0.2 sqrt(m_min/k_max), is gone since the decks predict the damped limit of pair dem/latticebond.)
 KNOWN = [
-    (1, lambda r: r['family'] == 'dem' and float(r.get('zeta') or 0) > 1.0,
-     'the DEM limit 0.2 sqrt(m_min/k_max) ignores the bond dashpot: with damp_bonds yes and '
-     'zeta > 1 runs at or below it go unstable (first unstable fdt: zeta 1.5 -> 1, zeta 3 -> 0.5); '
-     '0.2 sqrt(m_min/k_max) (sqrt(1+zeta^2) - zeta) is stable (checked up to zeta 30)'),
     (2, lambda r: r['class'] == 'blown-up' and int(r['guardN']) > 1,
      'guard interval N > 1: a fast instability (dt 3-4x the limit) carries particles out of a '
      'fixed boundary (LAMMPS "Lost atoms") or to non-finite values between two checks; '
@@ -103,6 +106,8 @@ SPH_PC = re.compile(r'^fix sph/predcorr: timestep (\S+), limits: CFL (\S+), visc
 GUARD = re.compile(r'ERROR(?: on proc \d+)?: Fix stability/guard: atom (\d+) \(type (\d+)\) at step (\d+): '
                    r'(.+?) = (\S+)(?: > bound \S+)? \(x = ')
 CHECK = re.compile(r'ERROR(?: on proc \d+)?: Fix sph/predcorr: timestep')
+PAIR_DEM = re.compile(r'^pair dem/latticebond: timestep (\S+), DEM limit (\S+) \(types (\d+) (\d+)\)')
+PAIR_DEM_WARN = 'WARNING: Pair dem/latticebond: timestep'
 ERROR = re.compile(r'^ERROR(?: on proc \d+)?: (.*)')
 
 
@@ -148,6 +153,14 @@ def parse(rundir, vars_, rc):
     else:
         r.update(dt='', limit='', governing='', ratio='', ratio_sph='')
     r['warned'] = int(any(l.startswith('WARNING: Fix sph/predcorr: timestep') for l in log))
+    # the DEM limit of pair dem/latticebond (the setup of the main run: the last line)
+    pd = [m for m in (PAIR_DEM.match(l) for l in log) if m]
+    r['pair_dt'] = float(pd[-1].group(1)) if pd else ''
+    r['lim_pair'] = float(pd[-1].group(2)) if pd else ''
+    r['warned_dem'] = int(any(l.startswith(PAIR_DEM_WARN) for l in log))
+    deck = lims.get('dem', lims.get('bond'))
+    r['ratio_pair'] = dt / r['lim_pair'] if pd and dt else ''
+    r['lim_deck_vs_pair'] = (deck / r['lim_pair'] - 1) if pd and deck else ''
 
     # thermo rows of the main run and the STAB end line: all finite?
     nonfinite = []
@@ -288,6 +301,7 @@ def run_one(job):
 
 COLS = ['family', 'panel', 'deck', 'param', 'value', 'fdt', 'ratio', 'dt', 'limit', 'governing', 'lim_CFL',
         'lim_viscous', 'lim_force', 'lim_dem', 'lim_bond', 'lim_wall', 'lim_contact', 'ratio_sph', 'warned',
+        'lim_pair', 'lim_deck_vs_pair', 'ratio_pair', 'warned_dem',
         'class', 'suspect', 'detail', 'stop_step', 'nstep', 'guardN', 'mu', 'c0', 'N', 'zeta', 'k', 'rmin', 'bnd',
         'ke0', 'end_ke', 'end_etot', 'end_drmax', 'end_vmax', 'nonfinite', 'rc', 'wall_s', 'dir']
 
@@ -363,6 +377,29 @@ def check(rows):
             ok = False
             out.append('SET-UP: %s %s=%g fdt=%g: dt/limit %s from the log' % (
                 r['panel'], r['param'], r['value'], r['fdt'], r['ratio']))
+    for r in rows:
+        # DEM: the deck's limit is the one pair dem/latticebond prints (to its 4 digits), and the
+        # pair style warned exactly when dt is above it
+        if r['family'] not in ('dem', 'coupled') or r['ratio'] == '':
+            continue     # no limit in the log: reported above (SET-UP) unless the run blew up
+        deck = r['lim_dem'] if r['family'] == 'dem' else r['lim_bond']
+        if r['lim_pair'] == '' or deck == '':
+            ok = False
+            out.append('SET-UP: %s %s=%g fdt=%g: no DEM limit from the deck or from pair dem/latticebond' % (
+                r['panel'], r['param'], r['value'], r['fdt']))
+            continue
+        p = r['lim_pair']
+        half_ulp4 = 0.5 * 10 ** (math.floor(math.log10(p)) - 3)   # '{:.4g}' of the pair style
+        if abs(deck - p) > half_ulp4 * (1 + 1e-9) + 5e-6 * deck:   # '%.6g' of the deck
+            ok = False
+            out.append('DEM LIMIT: %s %s=%g fdt=%g: deck %.6g, pair dem/latticebond %.4g' % (
+                r['panel'], r['param'], r['value'], r['fdt'], deck, p))
+        rp = r['dt'] / deck
+        # (at fdt 1 the deck's step is the pair style's limit to the last bit: no warning either)
+        if (rp > 1.0005 and not r['warned_dem']) or (rp <= 1.0 and r['warned_dem']):
+            ok = False
+            out.append('DEM WARNING: %s %s=%g fdt=%g: dt / DEM limit %.4g, pair dem/latticebond warned %d' % (
+                r['panel'], r['param'], r['value'], r['fdt'], rp, r['warned_dem']))
     seen_known = set()
     for c in (1, 2):
         for r in viol[c]:
@@ -462,8 +499,15 @@ def main():
     nw = [r for r in rows if r['ratio_sph'] != '' and (r['ratio_sph'] > 1.0005) != bool(r['warned'])]
     print('fix sph/predcorr warned on %d runs; %d runs with a warning that does not match dt > the SPH limit'
           % (sum(r['warned'] for r in rows), len(nw)))
-    silent = [r for r in rows if r['ratio'] != '' and r['ratio'] > 1.0005 and not r['warned']]
-    print('%d runs above the predicted limit without a warning (DEM limits: no style checks them)' % len(silent))
+    pdem = [r for r in rows if r['lim_pair'] != '']
+    dmatch = [r for r in pdem if r['lim_deck_vs_pair'] != '']
+    print('pair dem/latticebond printed its DEM limit in %d runs (deck / pair - 1: at most %.2g) and warned '
+          'on %d' % (len(pdem), max([abs(r['lim_deck_vs_pair']) for r in dmatch] or [0]),
+                     sum(r['warned_dem'] for r in rows)))
+    silent = [r for r in rows if r['ratio'] != '' and r['ratio'] > 1.0005 and not r['warned']
+              and not r['warned_dem']]
+    print('%d runs above the predicted limit without a warning (the wall and contact limits: no style '
+          'checks them)' % len(silent))
     print('wall time %.0f s, %.2f s per run' % (wall, wall / max(1, len(rows))))
     ok = True
     if a.check:
