@@ -136,3 +136,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/stability.cmake)
 
 # --- fix stability/guard: speed and Mach bounds ------------------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/guard.cmake)
+
+# --- issue 7: the benchmark suites in their quick (smoke) modes --------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/benchmarks.cmake)
