@@ -15,7 +15,5 @@ add_test(NAME bench.sph_throughput.quick
 set_tests_properties(bench.sph_throughput.quick PROPERTIES LABELS "bench;sph" TIMEOUT 300
   PROCESSORS 2 ENVIRONMENT "${SPHDEM_TEST_ENV}")
 
-# accuracy against cost (the helper-written suite registers its own quick test)
-if(EXISTS "${_bench_src}/accuracy/bench.cmake")
-  include("${_bench_src}/accuracy/bench.cmake")
-endif()
+# accuracy against cost: every code and option converges on the three problems
+include("${_bench_src}/accuracy/bench.cmake")
