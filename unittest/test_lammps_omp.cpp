@@ -1,12 +1,10 @@
-// The OpenMP variant pair sph/quintic/viscous/omp against the plain style
-// (issue 7): the same scene run serially and on 2 threads (package omp 2,
-// suffix omp) must give the same state to round-off. The threads split the
-// neighbour list and sum per-thread copies of the forces, density rates,
-// velocity gradients and boundary sums, so only the order of additions differs.
-// Scenes cover every pass: boundary adami (pass 0), full viscosity with the
-// stabiliser (pass 1 and its communication), Morris, repulsion, newton on and
-// off, 2D and 3D; and both virial paths (f.r for the thermo pressure; per-atom
-// virials, which run the serial passes).
+// The OpenMP variant pair sph/quintic/viscous/omp against the plain style (issue 7): the same scene
+// run serially and on 2 threads (package omp 2, suffix omp) must give the same state to round-off.
+// The threads split the neighbour list and sum per-thread copies of the forces, density rates,
+// velocity gradients and boundary sums, so only the order of additions differs. Scenes cover every
+// pass: boundary adami (pass 0), full viscosity with the stabiliser (pass 1 and its communication),
+// Morris, repulsion, newton on and off, 2D and 3D; and both virial paths (f.r for the thermo
+// pressure; per-atom virials, which run the serial passes).
 
 #include "lammps_fixture.h"
 
@@ -35,9 +33,8 @@ struct Opts {
   bool paper_walls;
 };
 
-// a channel (2D) or a box (3D) of fluid over and under wall rows, with a
-// disturbed shear flow and density field so that every term of every pass is
-// non-zero
+// a channel (2D) or a box (3D) of fluid over and under wall rows, with a disturbed shear flow and
+// density field so that every term of every pass is non-zero
 std::vector<std::string> scene(const Opts &o)
 {
   const int nx = 10, ny = 12, nz = (o.dim == 3) ? 6 : 1;
@@ -105,8 +102,8 @@ State run(const Opts &o, bool omp, const std::vector<std::string> &extra = {}, i
   return s;
 }
 
-// largest difference per quantity, relative to the quantity's range: x to the
-// spacing, v to the largest speed, rho to rho0
+// largest difference per quantity, relative to the quantity's range: x to the spacing, v to the
+// largest speed, rho to rho0
 void expect_same(const State &ref, const State &thr, double tol)
 {
   ASSERT_EQ(ref.a.size(), thr.a.size());
@@ -126,13 +123,12 @@ void expect_same(const State &ref, const State &thr, double tol)
   EXPECT_LT(dv, tol);
   EXPECT_LT(dr, tol);
   EXPECT_NEAR(ref.pressure, thr.pressure, tol * std::fabs(ref.pressure));
-  // the run changed the state: the comparison is not between two copies of the
-  // start
+  // the run changed the state: the comparison is not between two copies of the start
   EXPECT_GT(vmax, 0.0);
 }
 
-// round-off only: 40 steps of a smooth flow amplify summation-order differences
-// (1e-16) by far less than 1e6
+// round-off only: 40 steps of a smooth flow amplify summation-order differences (1e-16) by far less
+// than 1e6
 constexpr double TOL = 1.0e-10;
 
 }    // namespace
@@ -170,8 +166,7 @@ TEST(OMP, Full3DAdami)
   expect_same(run(o, false), run(o, true), TOL);
 }
 
-// a per-atom virial makes the omp style run the serial passes on those steps:
-// still the same
+// a per-atom virial makes the omp style run the serial passes on those steps: still the same
 TEST(OMP, PerAtomVirialSteps)
 {
   const Opts o{"viscosity full boundary adami wall gravity 50.0 0 0", "on", 2, false};

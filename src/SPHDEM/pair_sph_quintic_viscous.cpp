@@ -2,10 +2,9 @@
    SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
    https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
 
-   pair_style sph/quintic/viscous: weakly compressible viscous SPH with the
-quintic kernel. The formulas live in physics/ (kernel, equation of state, SPH
-stress); this file holds the LAMMPS glue: coefficients, the neighbour loops,
-communication and restart.
+   pair_style sph/quintic/viscous: weakly compressible viscous SPH with the quintic kernel.
+   The formulas live in physics/ (kernel, equation of state, SPH stress); this file holds the
+   LAMMPS glue: coefficients, the neighbour loops, communication and restart.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_quintic_viscous.h"
@@ -32,8 +31,7 @@ using SPHDEM::SymTensor;
 
 namespace {
 enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
-// a row of a contiguous LAMMPS n x 3 array (x, v, f), as the OPENMP package's
-// dbl3_t
+// a row of a contiguous LAMMPS n x 3 array (x, v, f), as the OPENMP package's dbl3_t
 struct vec3 {
   double x, y, z;
 };
@@ -111,8 +109,7 @@ PairSPHQuinticViscous *PairSPHQuinticViscous::find(LAMMPS *lmp)
 
 /* ----------------------------------------------------------------------
    pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
-                                  [boundary paper|adami group-ID] [gravity gx gy
-gz]
+                                  [boundary paper|adami group-ID] [gravity gx gy gz]
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::settings(int narg, char **arg)
@@ -136,8 +133,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         visc_request = VISC_MORRIS;
       else
         error->all(FLERR, iarg + 1,
-                   "Unknown pair_style sph/quintic/viscous viscosity form {}: "
-                   "use full or morris",
+                   "Unknown pair_style sph/quintic/viscous viscosity form {}: use full or morris",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "trace") == 0) {
@@ -162,10 +158,10 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         bnd_group = arg[iarg + 2];
         iarg += 3;
       } else {
-        error->all(FLERR, iarg + 1,
-                   "Unknown pair_style sph/quintic/viscous boundary treatment "
-                   "{}: use paper or adami",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR, iarg + 1,
+            "Unknown pair_style sph/quintic/viscous boundary treatment {}: use paper or adami",
+            arg[iarg + 1]);
       }
     } else if (strcmp(arg[iarg], "stabilize") == 0) {
       if (iarg + 2 > narg)
@@ -202,9 +198,8 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a
-diagonal block) pair_coeff I J h                        smoothing length of a
-mixed pair only
+   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a diagonal block)
+   pair_coeff I J h                        smoothing length of a mixed pair only
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::coeff(int narg, char **arg)
@@ -222,15 +217,12 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
   const double h = utils::numeric(FLERR, arg[narg == 3 ? 2 : 5], false, lmp);
   if (!(h > 0.0))
     error->all(FLERR, narg == 3 ? 2 : 5,
-               "Pair_coeff sph/quintic/viscous: smoothing length h must be > "
-               "0, got {}",
-               h);
+               "Pair_coeff sph/quintic/viscous: smoothing length h must be > 0, got {}", h);
 
   if (narg >= 6) {
     if (ilo != jlo || ihi != jhi)
       error->all(FLERR,
-                 "Pair_coeff sph/quintic/viscous: material (rho0 c0 mu) is per "
-                 "type; give "
+                 "Pair_coeff sph/quintic/viscous: material (rho0 c0 mu) is per type; give "
                  "it as 'I I ...' or '* * ...', and a mixed pair as 'I J h'");
     const double rho0 = utils::numeric(FLERR, arg[2], false, lmp);
     const double c0 = utils::numeric(FLERR, arg[3], false, lmp);
@@ -250,8 +242,7 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
                  mu_one);
     if (gamma < 1 || gamma > 15)
       error->all(FLERR, 7,
-                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in "
-                 "1..15, got {}",
+                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in 1..15, got {}",
                  gamma);
     for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, mu_one, gamma);
   }
@@ -284,14 +275,12 @@ void PairSPHQuinticViscous::init_style()
                "atom_style sph, or atom_style hybrid sphere sph");
   if (!comm->ghost_velocity)
     error->all(FLERR,
-               "Pair sph/quintic/viscous needs ghost-atom velocities: "
-               "add 'comm_modify vel yes'");
+               "Pair sph/quintic/viscous needs ghost-atom velocities: add 'comm_modify vel yes'");
   dim = domain->dimension;
   if (atom->rmass_flag == 0 && atom->mass == nullptr)
     error->all(FLERR, "Pair sph/quintic/viscous needs per-type or per-atom masses");
 
-  // skip what the deck does not ask for: no strain-rate pass and no
-  // communication when mu = 0
+  // skip what the deck does not ask for: no strain-rate pass and no communication when mu = 0
   double mumax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     if (material_set[i]) mumax = MAX(mumax, mu[i]);
@@ -321,8 +310,7 @@ void PairSPHQuinticViscous::init_style()
       for (int j = i; j <= atom->ntypes; j++)
         if (setflag[i][j] && hcoeff[i][j] > 0.0 && repulsion.r0 > 3.0 * hcoeff[i][j])
           error->all(FLERR,
-                     "Pair sph/quintic/viscous repulsion r0 {} exceeds the "
-                     "pair cutoff 3h = {} of "
+                     "Pair sph/quintic/viscous repulsion r0 {} exceeds the pair cutoff 3h = {} of "
                      "types {} {}",
                      repulsion.r0, 3.0 * hcoeff[i][j], i, j);
   }
@@ -340,8 +328,7 @@ double PairSPHQuinticViscous::init_one(int i, int j)
                  "Pair sph/quintic/viscous: type {} has no material; give "
                  "'pair_coeff {} {} rho0 c0 mu h'",
                  t, t, t);
-  // no smoothing length of its own (a mixed pair, or sph-dem/coupled's "I J
-  // sph"): mix
+  // no smoothing length of its own (a mixed pair, or sph-dem/coupled's "I J sph"): mix
   if (setflag[i][j] == 0 || !(hcoeff[i][j] > 0.0))
     hcoeff[i][j] = 0.5 * (hcoeff[i][i] + hcoeff[j][j]);
 
@@ -356,8 +343,8 @@ double PairSPHQuinticViscous::init_one(int i, int j)
 
 void PairSPHQuinticViscous::grow_peratom()
 {
-  // only the arrays the deck's options read: no strain rate without full
-  // viscosity, no boundary sums without boundary adami
+  // only the arrays the deck's options read: no strain rate without full viscosity, no boundary
+  // sums without boundary adami
   const bool full = full_viscosity();
   const bool adami = (bnd_mode == BND_ADAMI);
   const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (dim << 2) | (nthr_alloc << 4);
@@ -396,9 +383,8 @@ void PairSPHQuinticViscous::select_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   the step: [boundary sums], [strain rate], stress, momentum and continuity,
-[repulsion]. The OpenMP variant runs the same passes on thread ranges
-(pair_sph_quintic_viscous_omp.cpp).
+   the step: [boundary sums], [strain rate], stress, momentum and continuity, [repulsion]. The
+   OpenMP variant runs the same passes on thread ranges (pair_sph_quintic_viscous_omp.cpp).
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::compute(int eflag, int vflag)
@@ -444,8 +430,8 @@ int PairSPHQuinticViscous::nsum_boundary() const
 }
 
 /* ----------------------------------------------------------------------
-   dispatch of the neighbour passes on newton, dimension and viscosity: once per
-call, so that the inner loops carry no option branches
+   dispatch of the neighbour passes on newton, dimension and viscosity: once per call, so that
+   the inner loops carry no option branches
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, double **f)
@@ -539,8 +525,7 @@ void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int 
 }
 
 /* ----------------------------------------------------------------------
-   optional pass (repulsion keyword only): boundary repulsion on approaching
-fluid particles
+   optional pass (repulsion keyword only): boundary repulsion on approaching fluid particles
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON_PAIR>
@@ -602,8 +587,7 @@ void PairSPHQuinticViscous::pressure_range(int ifrom, int ito)
 }
 
 /* ----------------------------------------------------------------------
-   particle volumes m/rho of atoms [ifrom, ito) (local and ghost), for the
-strain-rate pass
+   particle volumes m/rho of atoms [ifrom, ito) (local and ghost), for the strain-rate pass
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
@@ -617,10 +601,9 @@ void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
 }
 
 /* ----------------------------------------------------------------------
-   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every
-boundary particle into B (nall x NSUM, zeroed by the caller), then
-(boundary_extrapolate) its extrapolated velocity (veff) and density (atom->rho),
-sent to the ghosts
+   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every boundary particle into
+   B (nall x NSUM, zeroed by the caller), then (boundary_extrapolate) its extrapolated velocity
+   (veff) and density (atom->rho), sent to the ghosts
 ------------------------------------------------------------------------- */
 
 template <int NEWTON_PAIR>
@@ -700,9 +683,8 @@ void PairSPHQuinticViscous::boundary_comm_forward()
 }
 
 /* ----------------------------------------------------------------------
-   pass 1 (full viscosity only): SPH velocity gradient of every local atom into
-G (nall x ngrad, zeroed by the caller); strain_rate_comm then sums and sends the
-ghosts'
+   pass 1 (full viscosity only): SPH velocity gradient of every local atom into G (nall x ngrad,
+   zeroed by the caller); strain_rate_comm then sums and sends the ghosts'
 ------------------------------------------------------------------------- */
 
 template <int NEWTON_PAIR, int DIM>
@@ -762,9 +744,8 @@ void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int i
 }
 
 /* ----------------------------------------------------------------------
-   room for the pairs the strain-rate pass finds inside the cutoff: list entry
-ii owns pair_j/pair_w from pair_off[ii] (the running sum of the list's neighbour
-counts)
+   room for the pairs the strain-rate pass finds inside the cutoff: list entry ii owns
+   pair_j/pair_w from pair_off[ii] (the running sum of the list's neighbour counts)
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::pair_cache_setup()
@@ -799,9 +780,8 @@ void PairSPHQuinticViscous::strain_rate_comm()
 }
 
 /* ----------------------------------------------------------------------
-   per-atom pressure and the record the force pass reads, for atoms [ifrom, ito)
-(local and ghost): sigma/rho^2 (ncomp values with full viscosity, else 1),
-1/rho, mass
+   per-atom pressure and the record the force pass reads, for atoms [ifrom, ito) (local and
+   ghost): sigma/rho^2 (ncomp values with full viscosity, else 1), 1/rho, mass
 ------------------------------------------------------------------------- */
 
 template <int DIM> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
@@ -872,9 +852,8 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
     const double irhoi = Si[NC], mi = Si[NC + 1];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
-    // with full viscosity the strain-rate pass left the pairs inside the cutoff
-    // and their kernel gradients (pair_j, pair_w); otherwise the neighbour list
-    // and the kernel here
+    // with full viscosity the strain-rate pass left the pairs inside the cutoff and their kernel
+    // gradients (pair_j, pair_w); otherwise the neighbour list and the kernel here
     const int *const jlist = FULL ? pair_j + pair_off[ii] : firstneigh[i];
     const double *const wlist = FULL ? pair_w + pair_off[ii] : nullptr;
     const int jnum = FULL ? pair_cnt[ii] : numneigh[i];
@@ -1126,8 +1105,7 @@ void *PairSPHQuinticViscous::extract(const char *str, int &dimension)
   return nullptr;
 }
 
-// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt
-// order)
+// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt order)
 void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 {
   if (strcmp(str, "pressure") == 0) {
@@ -1144,9 +1122,8 @@ void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 
 double PairSPHQuinticViscous::memory_usage()
 {
-  // what grow_peratom() made: pressure and sfac always, the strain rate with
-  // full viscosity, the boundary sums with boundary adami (accumulators once
-  // per thread)
+  // what grow_peratom() made: pressure and sfac always, the strain rate with full viscosity, the
+  // boundary sums with boundary adami (accumulators once per thread)
   const bool full = (layout_have & 1) != 0;
   const bool adami = (layout_have & 2) != 0;
   double per_atom = 1.0 + (full ? ncomp : 1) + 2;

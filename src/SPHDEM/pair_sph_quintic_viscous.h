@@ -55,11 +55,10 @@ class PairSPHQuinticViscous : public Pair {
   const SPHDEM::TaitEOS &eos_of(int itype) const { return eos[itype]; }
   double mu_of(int itype) const { return mu[itype]; }
   double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
-  // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a
-  // virtual DEM type
+  // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a virtual DEM type
   bool has_material(int itype) const { return material_set[itype] != 0; }
-  // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or
-  // sph-dem/coupled), or null
+  // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or sph-dem/coupled),
+  // or null
   static PairSPHQuinticViscous *find(class LAMMPS *lmp);
 
  protected:
@@ -95,11 +94,10 @@ class PairSPHQuinticViscous : public Pair {
   int ncomp, ngrad;
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
   int comm_stage;      // which array pack_*_comm moves
-  int layout_have;     // which per-atom arrays grow_peratom() made (options,
-                       // threads)
+  int layout_have;     // which per-atom arrays grow_peratom() made (options, threads)
 
-  // the pairs and masses the SPH passes see: the whole neighbour list and the
-  // atoms' masses here; pair sph-dem/coupled narrows both
+  // the pairs and masses the SPH passes see: the whole neighbour list and the atoms' masses here;
+  // pair sph-dem/coupled narrows both
   struct ListView {
     int inum;
     int *ilist, *numneigh, **firstneigh;
@@ -107,13 +105,11 @@ class PairSPHQuinticViscous : public Pair {
   const double *pmass;    // per-atom mass for the SPH sums, or null for per-type masses
   virtual void select_pairs();
 
-  // copies of the per-atom accumulators gradv and bsum: 1 here, the thread
-  // count in the OpenMP variant (copy t starts at row t * nall; LAMMPS's
-  // per-thread layout)
+  // copies of the per-atom accumulators gradv and bsum: 1 here, the thread count in the OpenMP
+  // variant (copy t starts at row t * nall; LAMMPS's per-thread layout)
   int nthr_alloc;
-  // the pairs inside the cutoff and their kernel gradients (1/r) dW/dr, found
-  // by the strain-rate pass and reused by the force pass (full viscosity: one
-  // kernel evaluation per pair and step)
+  // the pairs inside the cutoff and their kernel gradients (1/r) dW/dr, found by the strain-rate
+  // pass and reused by the force pass (full viscosity: one kernel evaluation per pair and step)
   int maxpair_i;
   bigint maxpair;
   bigint *pair_off;
@@ -126,9 +122,8 @@ class PairSPHQuinticViscous : public Pair {
   void grow_peratom();
   void set_material(int, double, double, double, int);
 
-  // The passes, each over a range of atoms, so that compute() and the OpenMP
-  // variant share them. Neighbour passes take the list range [iifrom, iito) and
-  // the accumulators they add to.
+  // The passes, each over a range of atoms, so that compute() and the OpenMP variant share them.
+  // Neighbour passes take the list range [iifrom, iito) and the accumulators they add to.
   void pressure_range(int ifrom, int ito);
   void volume_range(int ifrom, int ito);
   void boundary_range(int iifrom, int iito, double *B);
@@ -138,15 +133,13 @@ class PairSPHQuinticViscous : public Pair {
   void eval_range(int evflag_, const double *const *v, int iifrom, int iito, double **f,
                   double *drho);
   void repulsion_range(int evflag_, int iifrom, int iito, double **f);
-  // number of doubles per atom that boundary_range / strain_rate_range
-  // accumulate
+  // number of doubles per atom that boundary_range / strain_rate_range accumulate
   int nsum_boundary() const;
   // communication between the passes (called once, outside any threaded region)
   void boundary_comm_reverse();
   void boundary_comm_forward();
   void strain_rate_comm();
-  // the velocities the sums see: the atoms' own, or with extrapolated wall
-  // velocities
+  // the velocities the sums see: the atoms' own, or with extrapolated wall velocities
   const double *const *sum_velocities() const;
   bool full_viscosity() const { return visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB; }
 

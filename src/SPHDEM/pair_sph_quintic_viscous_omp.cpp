@@ -2,12 +2,11 @@
    SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
    https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
 
-   pair_style sph/quintic/viscous/omp: the passes of pair sph/quintic/viscous on
-OpenMP threads. Each thread takes a fixed range of the neighbour list, as
-LAMMPS's /omp pair styles do, and adds into its own copy of every accumulator
-(forces and drho from fix omp, the velocity gradient and boundary sums from the
-base class); the copies are summed before the next pass reads them. No formula
-and no neighbour loop is written here.
+   pair_style sph/quintic/viscous/omp: the passes of pair sph/quintic/viscous on OpenMP threads.
+   Each thread takes a fixed range of the neighbour list, as LAMMPS's /omp pair styles do, and
+   adds into its own copy of every accumulator (forces and drho from fix omp, the velocity
+   gradient and boundary sums from the base class); the copies are summed before the next pass
+   reads them. No formula and no neighbour loop is written here.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_quintic_viscous_omp.h"
@@ -48,10 +47,9 @@ void PairSPHQuinticViscousOMP::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  // The pair style has no energy, so only virial tallies matter. Per-atom
-  // virials, or a global virial that cannot come from f.r, are tallied pair by
-  // pair: those steps run the serial passes (they write into thread 0's force
-  // copy, which is atom->f). Thermo pressure uses f.r.
+  // The pair style has no energy, so only virial tallies matter. Per-atom virials, or a global
+  // virial that cannot come from f.r, are tallied pair by pair: those steps run the serial passes
+  // (they write into thread 0's force copy, which is atom->f). Thermo pressure uses f.r.
   if (vflag_either || eflag_atom) {
     PairSPHQuinticViscous::compute(eflag, vflag);
     return;

@@ -17,9 +17,8 @@ PairStyle(sph/quintic/viscous/omp,PairSPHQuinticViscousOMP);
 
 namespace LAMMPS_NS {
 
-// OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp).
-// The passes are the base class's, run on per-thread atom ranges with
-// per-thread accumulators.
+// OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp). The passes are the
+// base class's, run on per-thread atom ranges with per-thread accumulators.
 class PairSPHQuinticViscousOMP : public PairSPHQuinticViscous, public ThrOMP {
  public:
   PairSPHQuinticViscousOMP(class LAMMPS *);
