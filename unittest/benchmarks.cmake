@@ -15,5 +15,8 @@ add_test(NAME bench.sph_throughput.quick
 set_tests_properties(bench.sph_throughput.quick PROPERTIES LABELS "bench;sph" TIMEOUT 300
   PROCESSORS 2 ENVIRONMENT "${SPHDEM_TEST_ENV}")
 
+# dem_throughput: dem/latticebond/omp on 2 threads gives the 1-thread result (breaks identical)
+include("${_bench_src}/dem_throughput/bench.cmake")
+
 # accuracy against cost: every code and option converges on the three problems
 include("${_bench_src}/accuracy/bench.cmake")

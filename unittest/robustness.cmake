@@ -122,8 +122,8 @@ foreach(fam sph dem coupled)
   set(mb ${_rb_minbreaks_${fam}})
   # parallel consistency. The thread run uses '-sf omp -pk omp 2': LAMMPS builds the neighbour
   # lists with 2 threads and runs the /omp variants of its own fixes (nve, gravity) and of
-  # pair sph/quintic/viscous (pair_sph_quintic_viscous_omp.cpp); the other SPHDEM styles have
-  # no /omp variants yet and run serially on those lists.
+  # pair sph/quintic/viscous and dem/latticebond (also under hybrid/overlay); sph-dem/coupled
+  # has no /omp variant and runs serially on those lists.
   set(runs)
   foreach(np 1 2 4)
     sphdem_rb_run(NAME robustness.${fam}.run.np${np} DECK in.${fam} NP ${np} ${warn} LABELS ${fam})

@@ -5,7 +5,11 @@
    pair_style dem/latticebond: bonded DEM of the lattice solid model (KAU13 eq. 11-13).
    The force laws are in physics/sphdem_dem_bond.h. Bonds live in per-atom partner lists
    (internal fix DEM/BONDSTORE). Each bond's break is decided once per step, by the owner of
-   its lower-ID atom, before any force is computed, and every rank learns it in the same step.
+   its lower-ID atom, before any force of that bond is applied, and every rank learns it in the
+   same step. At reneighboring (and after breaks) map_partners() turns the lists into a flat
+   list of the bonds this rank visits, with the partners' local indices, and the half list into
+   the contact candidates (bonded pairs that need no contact term left out), so that a step
+   neither searches the lists nor looks up atom IDs.
 ------------------------------------------------------------------------- */
 
 #include "pair_dem_latticebond.h"
@@ -37,12 +41,20 @@ using SPHDEM::DEMBondLaw;
 
 static const char STORE_ID[] = "SPHDEM_DEM_BONDS";
 
+namespace {
+// a row of atom->x, v or f (contiguous 3-vectors; as dbl3_t of the OPENMP package)
+struct dbl3 {
+  double x, y, z;
+};
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16),
     fplog(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr), dampstyle(nullptr),
-    bondable(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), bpart(nullptr), nmax(0)
+    bondable(nullptr), khalf(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0),
+    mapped_ncalls(-1), nbond_ends(0.0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -56,7 +68,6 @@ PairDEMLatticeBond::~PairDEMLatticeBond()
 {
   delete[] pvector;
   memory->destroy(nbond_d);
-  memory->destroy(bpart);
   if (fplog) fclose(fplog);
   if (allocated) {
     memory->destroy(setflag);
@@ -66,6 +77,7 @@ PairDEMLatticeBond::~PairDEMLatticeBond()
     memory->destroy(dampc);
     memory->destroy(dampstyle);
     memory->destroy(bondable);
+    memory->destroy(khalf);
   }
 }
 
@@ -80,10 +92,11 @@ void PairDEMLatticeBond::allocate()
   memory->create(dampc, n, n, "pair:damp");
   memory->create(dampstyle, n, n, "pair:dampstyle");
   memory->create(bondable, n, n, "pair:bondable");
+  memory->create(khalf, n, n, "pair:khalf");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      kstiff[i][j] = epsb[i][j] = dampc[i][j] = 0.0;
+      kstiff[i][j] = epsb[i][j] = dampc[i][j] = khalf[i][j] = 0.0;
       dampstyle[i][j] = DAMP_NONE;
       bondable[i][j] = 1;
     }
@@ -246,6 +259,8 @@ void PairDEMLatticeBond::init_style()
   MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
 
   neighbor->add_request(this, NeighConst::REQ_SIZE);
+  // settings, coefficients or the bond lists may have changed: map the bonds anew
+  mapped_ncalls = -1;
   if (create_flag && !store->created)
     neighbor
         ->add_request(this,
@@ -281,6 +296,7 @@ double PairDEMLatticeBond::init_one(int i, int j)
   dampc[j][i] = dampc[i][j];
   dampstyle[j][i] = dampstyle[i][j];
   bondable[j][i] = bondable[i][j];
+  khalf[i][j] = khalf[j][i] = DEMBondLaw::khalf(kstiff[i][j]);
   // ghosts must hold every bonded partner: the longest unbroken bond is (1 + eps_b) r0
   return (maxrad[i] + maxrad[j]) * (1.0 + MAX(epsb[i][j], tol));
 }
@@ -424,48 +440,28 @@ void PairDEMLatticeBond::write_bondlog()
 }
 
 /* ----------------------------------------------------------------------
-   decide breaks: the owner of the lower-ID atom of each bond decides, before any force;
-   all ranks learn every break of this step (breaks are rare, so one allgather is cheap)
+   breaks: the owner of the lower-ID atom of each bond decides, from the distance it sees,
+   before any force of the bond is applied (a bond pass with PASS_DECIDE, into breaks); then all
+   ranks learn every break of this step (breaks are rare, so one allgather is cheap) and remove
+   it from both lists. True if any rank broke a bond.
 ------------------------------------------------------------------------- */
 
-bool PairDEMLatticeBond::break_bonds()
+bool PairDEMLatticeBond::exchange_breaks()
 {
-  double **x = atom->x;
-  int *type = atom->type;
-  tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  std::vector<double> rec;    // tag_lo tag_hi x y z
-  for (int i = 0; i < nlocal; i++) {
-    int b = 0;
-    while (b < store->nbond[i]) {
-      const tagint t = store->partner[i][b];
-      if (t < tag[i]) {
-        b++;
-        continue;
-      }
-      const int j = bpart[i][b];    // closest image, cached at reneighboring
-      const double delx = x[j][0] - x[i][0], dely = x[j][1] - x[i][1], delz = x[j][2] - x[i][2];
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
-      if (DEMBondLaw::broken(r, store->r0[i][b], epsb[type[i]][type[j]])) {
-        rec.insert(rec.end(),
-                   {(double) tag[i], (double) t, x[i][0] + 0.5 * delx, x[i][1] + 0.5 * dely,
-                    x[i][2] + 0.5 * delz});
-        store->remove(i, t);
-        for (int k = b; k < store->nbond[i]; k++) bpart[i][k] = bpart[i][k + 1];
-      } else {
-        b++;
-      }
-    }
-  }
-  int nmine = (int) rec.size(), ntotal = 0;
-  MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
+  // the deciding side: remove from the lower-ID atom's list, in the order of the decisions
+  const std::vector<double> &brec = breaks.rec;
+  for (int r = 0; r < (int) breaks.owner.size(); r++)
+    store->remove(breaks.owner[r], (tagint) brec[5 * r + 1]);
+  int nmine = (int) brec.size(), ntotal = nmine;
+  if (comm->nprocs > 1) MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
   if (ntotal == 0) return false;
 
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<double> all(ntotal);
-  MPI_Allgatherv(rec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+  MPI_Allgatherv(brec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
                  MPI_DOUBLE, world);
   const int nrec = ntotal / 5;
   for (int r = 0; r < nrec; r++) {
@@ -492,160 +488,321 @@ bool PairDEMLatticeBond::break_bonds()
 }
 
 /* ----------------------------------------------------------------------
-   local index of every bond partner's closest image; valid until the next reneighboring
+   the maps, valid until the next reneighboring or break: the local index of every bond
+   partner's closest image, the bonds this rank visits (in list order) and the contact
+   candidates of the half list (those the contact pass does not skip as bonded)
 ------------------------------------------------------------------------- */
 
 void PairDEMLatticeBond::map_partners()
 {
   tagint *tag = atom->tag;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int b = 0; b < store->nbond[i]; b++) {
-      const int j = atom->map(store->partner[i][b]);
-      if (j < 0)
-        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing",
-                   store->partner[i][b], tag[i]);
-      bpart[i][b] = domain->closest_image(i, j);
-    }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairDEMLatticeBond::compute(int eflag, int vflag)
-{
-  ev_init(eflag, vflag);
-  bool remap = (neighbor->ago == 0);
-  if (atom->nmax > nmax) {
-    nmax = atom->nmax;
-    memory->destroy(nbond_d);
-    memory->destroy(bpart);
-    memory->create(nbond_d, nmax, "pair:nbond");
-    memory->create(bpart, nmax, maxbond, "pair:bpart");
-    remap = true;
-  }
-  if (remap) map_partners();
-  // breaks remove entries from both lists; partners on other ranks shift their lists too
-  if (break_bonds()) map_partners();
-  if (evflag) {
-    if (force->newton_pair)
-      eval<1, 1>();
-    else
-      eval<1, 0>();
-  } else {
-    if (force->newton_pair)
-      eval<0, 1>();
-    else
-      eval<0, 0>();
-  }
-  if (vflag_fdotr) virial_fdotr_compute();
-
-  double ends = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    nbond_d[i] = store->nbond[i];
-    ends += store->nbond[i];
-  }
-  pvector[0] = 0.5 * ends;    // summed over ranks by compute pair
-  pvector[1] = (comm->me == 0) ? (double) store->nbroken : 0.0;
-}
-
-template <int EVFLAG, int NEWTON_PAIR> void PairDEMLatticeBond::eval()
-{
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
   int *type = atom->type;
-  tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
   const int *nb = store->nbond;
-  double **r0 = store->r0;
-
-  // bonds: a bond between two local atoms, or with newton on, is computed once by its lower-ID
-  // atom and acts on both (ghost forces are summed into their owners); with newton off a bond
-  // to a ghost is computed on both ranks, each applying its own half
+  bonds.clear();
+  double ends = 0.0;
   for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
+    nbond_d[i] = nb[i];
+    ends += nb[i];
     for (int b = 0; b < nb[i]; b++) {
-      const int j = bpart[i][b];
+      const tagint t = store->partner[i][b];
+      int j = atom->map(t);
+      if (j < 0)
+        error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
+      j = domain->closest_image(i, j);
       const bool jlocal = j < nlocal;
-      if ((jlocal || NEWTON_PAIR) && tag[i] > tag[j]) continue;
-      const int jtype = type[j];
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
-      const double radsum = radius[i] + radius[j];
-      const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radius[i], radius[j]);
-      const double fpair = DEMBondLaw::bond_fpair(kij, r, r0[i][b]);
-      double F[3] = {fpair * delx, fpair * dely, fpair * delz};
-      if (damp_bonds) {
-        const double xij[3] = {delx, dely, delz};
-        const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-        DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
-                                rmass[j], radsum, r, xij, vij);
-      }
-      const double fx = F[0], fy = F[1], fz = F[2];
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      const bool both = jlocal || NEWTON_PAIR;
-      if (both) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, both ? 1 : 0,
-                     eflag_either ? DEMBondLaw::bond_energy(kij, r, r0[i][b]) : 0.0, 0.0, fx, fy,
-                     fz, delx, dely, delz);
+      // the lower-ID atom's owner decides; the force: once by the lower-ID atom where ghost
+      // forces are summed into their owners (newton on) or j is local, else on both ranks
+      int flags = 0;
+      if (t >= tag[i]) flags |= BOND_DECIDES;
+      if (!((jlocal || newton) && tag[i] > t)) flags |= BOND_FORCE;
+      if (!flags) continue;
+      if (jlocal || newton) flags |= BOND_BOTH;
+      const double r0 = store->r0[i][b];
+      bonds.push_back({i, j, flags, DEMBondLaw::break_length(r0, epsb[type[i]][type[j]]), r0});
     }
   }
+  nbond_ends = ends;
 
-  // contacts of touching pairs: elastic if unbonded, damping if touching
+  // contact candidates: a bonded pair is skipped unless it is damped as touching
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  cfirst.resize(inum + 1);
+  cneigh.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    cfirst[ii] = (int) cneigh.size();
     const int *jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0], dely = yi - x[j][1], delz = zi - x[j][2];
+      const bool bonded = store->find(i, tag[j]) >= 0;
+      const bool damp = dampstyle[itype][type[j]] != DAMP_NONE && !(bonded && damp_bonds);
+      if (bonded && !damp) continue;
+      cneigh.push_back(bonded ? (j | CONTACT_BONDED) : j);
+    }
+  }
+  cfirst[inum] = (int) cneigh.size();
+  mapped_ncalls = neighbor->ncalls;
+}
+
+/* ----------------------------------------------------------------------
+   the maps are rebuilt after every reneighboring (new local indices) and whenever init()
+   ran since (new settings, coefficients or bond lists)
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::map_if_stale()
+{
+  bool remap = (neighbor->ago == 0) || (neighbor->ncalls != mapped_ncalls);
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(nbond_d);
+    memory->create(nbond_d, nmax, "pair:nbond");
+    remap = true;
+  }
+  if (remap) map_partners();
+}
+
+void PairDEMLatticeBond::set_pvector()
+{
+  pvector[0] = 0.5 * nbond_ends;    // summed over ranks by compute pair
+  pvector[1] = (comm->me == 0) ? (double) store->nbroken : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the bond breaks of this step, then the bond forces, then the contacts. With newton on,
+   every bond this rank computes is one whose break it decides (the lower-ID atom's), so the
+   decision and the force share one pass: a bond that breaks adds no force, and its partner's
+   side (on any rank) skips it anyway. With newton off, a bond to a ghost is also computed by
+   the higher-ID atom's owner, which has to know the decision first: a decision pass, the
+   exchange, then the force pass. Either way the forces are summed in the order of the lists.
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  map_if_stale();
+  double **f = atom->f;
+  breaks.clear();
+  if (force->newton_pair) {
+    bond_pass(PASS_DECIDE | PASS_FORCE, 0, (int) bonds.size(), f, nullptr, breaks);
+    if (exchange_breaks()) map_partners();
+  } else {
+    bond_pass(PASS_DECIDE, 0, (int) bonds.size(), f, nullptr, breaks);
+    if (exchange_breaks()) map_partners();
+    bond_pass(PASS_FORCE, 0, (int) bonds.size(), f, nullptr, breaks);
+  }
+  contact_pass(0, list->inum, f, nullptr);
+  if (vflag_fdotr) virial_fdotr_compute();
+  set_pvector();
+}
+
+/* ----------------------------------------------------------------------
+   the template ladders of the passes
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrData *thr,
+                                   BreakList &brk)
+{
+  if (evflag) {
+    if (eflag_either) {
+      if (force->newton_pair)
+        eval_bonds<1, 1, 1>(mode, from, to, f, thr, brk);
+      else
+        eval_bonds<1, 1, 0>(mode, from, to, f, thr, brk);
+    } else {
+      if (force->newton_pair)
+        eval_bonds<1, 0, 1>(mode, from, to, f, thr, brk);
+      else
+        eval_bonds<1, 0, 0>(mode, from, to, f, thr, brk);
+    }
+  } else {
+    if (force->newton_pair)
+      eval_bonds<0, 0, 1>(mode, from, to, f, thr, brk);
+    else
+      eval_bonds<0, 0, 0>(mode, from, to, f, thr, brk);
+  }
+}
+
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
+void PairDEMLatticeBond::eval_bonds(int mode, int from, int to, double **f, ThrData *thr,
+                                    BreakList &brk)
+{
+  if constexpr (NEWTON_PAIR) {
+    // decisions and forces in one pass
+    if (damp_bonds)
+      bond_loop<EVFLAG, EFLAG, 1, 1, 1, 1>(from, to, f, thr, brk);
+    else
+      bond_loop<EVFLAG, EFLAG, 1, 0, 1, 1>(from, to, f, thr, brk);
+  } else {
+    if (mode & PASS_DECIDE) bond_loop<0, 0, 0, 0, 1, 0>(from, to, f, thr, brk);
+    if (mode & PASS_FORCE) {
+      if (damp_bonds)
+        bond_loop<EVFLAG, EFLAG, 0, 1, 0, 1>(from, to, f, thr, brk);
+      else
+        bond_loop<EVFLAG, EFLAG, 0, 0, 0, 1>(from, to, f, thr, brk);
+    }
+  }
+}
+
+void PairDEMLatticeBond::contact_pass(int iifrom, int iito, double **f, ThrData *thr)
+{
+  if (evflag) {
+    if (eflag_either) {
+      if (force->newton_pair)
+        contact_loop<1, 1, 1>(iifrom, iito, f, thr);
+      else
+        contact_loop<1, 1, 0>(iifrom, iito, f, thr);
+    } else {
+      if (force->newton_pair)
+        contact_loop<1, 0, 1>(iifrom, iito, f, thr);
+      else
+        contact_loop<1, 0, 0>(iifrom, iito, f, thr);
+    }
+  } else {
+    if (force->newton_pair)
+      contact_loop<0, 0, 1>(iifrom, iito, f, thr);
+    else
+      contact_loop<0, 0, 0>(iifrom, iito, f, thr);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bonds from .. to-1 of the bond list: DECIDE records the breaks this rank decides (brk),
+   FORCE applies the forces of the intact bonds to f; DAMPB: damp_bonds yes
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMPB, int DECIDE, int FORCE>
+void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr, BreakList &brk)
+{
+  const auto *const x = (const dbl3 *) atom->x[0];
+  const auto *const v = (const dbl3 *) atom->v[0];
+  auto *const f = (dbl3 *) fthr[0];
+  const double *const radius = atom->radius;
+  const double *const rmass = atom->rmass;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *const *const kh = khalf;
+  const BondRef *const bl = bonds.data();
+
+  for (int n = from; n < to; n++) {
+    const BondRef &bd = bl[n];
+    // with newton on every visited bond is decided and computed here
+    if (!NEWTON_PAIR) {
+      if (DECIDE && !(bd.flags & BOND_DECIDES)) continue;
+      if (FORCE && !(bd.flags & BOND_FORCE)) continue;
+    }
+    const int i = bd.i, j = bd.j;
+    const double delx = x[i].x - x[j].x, dely = x[i].y - x[j].y, delz = x[i].z - x[j].z;
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    if (DECIDE && DEMBondLaw::broken_at(r, bd.rbreak)) {
+      brk.rec.insert(brk.rec.end(),
+                     {(double) tag[i], (double) tag[j], x[i].x - 0.5 * delx, x[i].y - 0.5 * dely,
+                      x[i].z - 0.5 * delz});
+      brk.owner.push_back(i);
+      continue;
+    }
+    if (!FORCE) continue;
+    const int itype = type[i], jtype = type[j];
+    const double kij = DEMBondLaw::kij_half(kh[itype][jtype], radius[i] + radius[j]);
+    const double fpair = DEMBondLaw::bond_fpair(kij, r, bd.r0);
+    double F[3] = {fpair * delx, fpair * dely, fpair * delz};
+    if (DAMPB) {
+      const double xij[3] = {delx, dely, delz};
+      const double vij[3] = {v[i].x - v[j].x, v[i].y - v[j].y, v[i].z - v[j].z};
+      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
+                              rmass[j], radius[i] + radius[j], r, xij, vij);
+    }
+    const double fx = F[0], fy = F[1], fz = F[2];
+    f[i].x += fx;
+    f[i].y += fy;
+    f[i].z += fz;
+    const bool both = NEWTON_PAIR || (bd.flags & BOND_BOTH);
+    if (both) {
+      f[j].x -= fx;
+      f[j].y -= fy;
+      f[j].z -= fz;
+    }
+    if (EVFLAG) {
+      const double ebond = EFLAG ? DEMBondLaw::bond_energy(kij, r, bd.r0) : 0.0;
+      if (thr)
+        tally_thr(thr, i, j, nlocal, both ? 1 : 0, ebond, fx, fy, fz, delx, dely, delz);
+      else
+        ev_tally_xyz(i, j, nlocal, both ? 1 : 0, ebond, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   contacts of touching pairs: elastic if unbonded, damping if touching; over the contact
+   candidates of map_partners, in the order of the half list
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
+void PairDEMLatticeBond::contact_loop(int iifrom, int iito, double **fthr, ThrData *thr)
+{
+  const auto *const x = (const dbl3 *) atom->x[0];
+  const auto *const v = (const dbl3 *) atom->v[0];
+  auto *const f = (dbl3 *) fthr[0];
+  const double *const radius = atom->radius;
+  const double *const rmass = atom->rmass;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int *const ilist = list->ilist;
+  const int *const cf = cfirst.data();
+  const int *const cn = cneigh.data();
+
+  const double *const *const kh = khalf;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    if (cf[ii] == cf[ii + 1]) continue;
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i].x, yi = x[i].y, zi = x[i].z, radi = radius[i];
+    for (int k = cf[ii]; k < cf[ii + 1]; k++) {
+      const int j = cn[k] & NEIGHMASK;
+      const double delx = xi - x[j].x, dely = yi - x[j].y, delz = zi - x[j].z;
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radsum = radi + radius[j];
       if (rsq >= radsum * radsum) continue;
       const int jtype = type[j];
-      const bool bonded = store->find(i, tag[j]) >= 0;
+      const bool bonded = cn[k] & CONTACT_BONDED;    // then damped: skipped pairs are not here
       const int ds = dampstyle[itype][jtype];
-      const bool damp = ds != DAMP_NONE && !(bonded && damp_bonds);
-      if (bonded && !damp) continue;
       const double r = sqrt(rsq);
-      const double kij = DEMBondLaw::kij(kstiff[itype][jtype], radi, radius[j]);
+      const double kij = DEMBondLaw::kij_half(kh[itype][jtype], radsum);
       double F[3] = {0.0, 0.0, 0.0}, evdwl = 0.0;
       if (!bonded) {
         const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
         F[0] = fpair * delx;
         F[1] = fpair * dely;
         F[2] = fpair * delz;
-        if (EVFLAG && eflag_either) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
+        if (EFLAG) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
       }
-      if (damp) {
+      if (ds != DAMP_NONE && !(bonded && damp_bonds)) {
         const double xij[3] = {delx, dely, delz};
-        const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+        const double vij[3] = {v[i].x - v[j].x, v[i].y - v[j].y, v[i].z - v[j].z};
         DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij,
                                 vij);
       }
       const double fx = F[0], fy = F[1], fz = F[2];
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
+      f[i].x += fx;
+      f[i].y += fy;
+      f[i].z += fz;
       if (NEWTON_PAIR || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
+        f[j].x -= fx;
+        f[j].y -= fy;
+        f[j].z -= fz;
       }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      if (EVFLAG) {
+        if (thr)
+          tally_thr(thr, i, j, nlocal, NEWTON_PAIR, evdwl, fx, fy, fz, delx, dely, delz);
+        else
+          ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      }
     }
   }
 }
@@ -725,5 +882,7 @@ void *PairDEMLatticeBond::extract_peratom(const char *str, int &ncol)
 
 double PairDEMLatticeBond::memory_usage()
 {
-  return (double) nmax * sizeof(double);
+  return (double) nmax * sizeof(double) + (double) bonds.capacity() * sizeof(BondRef) +
+      (double) (cfirst.capacity() + cneigh.capacity() + breaks.owner.capacity()) * sizeof(int) +
+      (double) breaks.rec.capacity() * sizeof(double);
 }

@@ -58,19 +58,72 @@ class PairDEMLatticeBond : public Pair {
   int **dampstyle, **bondable;
   std::vector<double> maxrad;
 
+  double **khalf;    // per type pair: k/2, so that k_ij = khalf (r_i + r_j)
+
   class FixDEMBondStore *store;
   class NeighList *listfull;    // occasional full list, for bond creation
   double *nbond_d;              // per-atom intact bond count, for output
-  int **bpart;                  // local index of each bond partner's closest image
   int nmax;
+
+  // the bonds this rank visits, in the order of the per-atom lists (local atom i, then its
+  // list), so that force sums are those of a loop over the lists; rebuilt at reneighboring and
+  // after breaks (map_partners)
+  enum { BOND_DECIDES = 1, BOND_FORCE = 2, BOND_BOTH = 4 };
+  struct BondRef {
+    int i, j;         // local atom, local index of the partner's closest image
+    int flags;        // BOND_DECIDES: i owns the lower ID and decides the break;
+                      // BOND_FORCE: this rank computes its force; BOND_BOTH: on i and j
+    double rbreak;    // (1 + eps_b) r0
+    double r0;
+  };
+  std::vector<BondRef> bonds;
+  // the contact candidates: the half list less the bonded pairs the contact pass skips
+  // (bonded and not damped as touching); bonded, damped pairs carry CONTACT_BONDED
+  static constexpr int CONTACT_BONDED = 1 << 30;
+  std::vector<int> cfirst, cneigh;
+  bigint mapped_ncalls;    // neighbor->ncalls when the maps were built; -1: stale
+  double nbond_ends;       // local bond ends, for pvector
+  // the breaks a pass decided: (tag_lo tag_hi x y z) and the local atom (lower ID) of each
+  struct BreakList {
+    std::vector<double> rec;
+    std::vector<int> owner;
+    void clear()
+    {
+      rec.clear();
+      owner.clear();
+    }
+  };
+  BreakList breaks;    // this step's, in bond order
 
   void allocate();
   void create_bonds();
   void write_bondlog();
   void check_timestep();
-  bool break_bonds();
+  void map_if_stale();
   void map_partners();
-  template <int EVFLAG, int NEWTON_PAIR> void eval();
+  bool exchange_breaks();
+  void set_pvector();
+
+  // the passes, on a range of the bonds (bond_pass) or of the half list (contact_pass), with
+  // forces into f and tallies into thr (nullptr: this style's own accumulators); the /omp
+  // variant runs them per thread. A bond pass decides the breaks (PASS_DECIDE, into brk),
+  // applies the forces (PASS_FORCE), or both (newton on only)
+  enum { PASS_DECIDE = 1, PASS_FORCE = 2 };
+  void bond_pass(int mode, int from, int to, double **f, class ThrData *thr, BreakList &brk);
+  void contact_pass(int iifrom, int iito, double **f, class ThrData *thr);
+  // the tally of a thread (the /omp variant); only called with thr != nullptr
+  virtual void tally_thr(class ThrData *, int, int, int, int, double, double, double, double,
+                         double, double, double)
+  {
+  }
+
+ private:
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
+  void eval_bonds(int mode, int from, int to, double **f, class ThrData *thr, BreakList &brk);
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMPB, int DECIDE, int FORCE>
+  void bond_loop(int from, int to, double **f, class ThrData *thr, BreakList &brk);
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
+  void contact_loop(int iifrom, int iito, double **f, class ThrData *thr);
 };
 
 }    // namespace LAMMPS_NS

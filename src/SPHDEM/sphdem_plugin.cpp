@@ -1,8 +1,7 @@
 /* ----------------------------------------------------------------------
    SPHDEM: coupled SPH-DEM for brittle-viscous deformation (LAMMPS plugin)
    Plugin entry point: registers every SPHDEM style with LAMMPS.
-   Autoloaded when this file (sphdemplugin.so) is in a directory of
-LAMMPS_PLUGIN_PATH.
+   Autoloaded when this file (sphdemplugin.so) is in a directory of LAMMPS_PLUGIN_PATH.
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
@@ -16,6 +15,7 @@ LAMMPS_PLUGIN_PATH.
 #include "pair_sph_dem_coupled.h"
 #include "pair_sph_quintic_viscous.h"
 #if defined(SPHDEM_OMP)
+#include "pair_dem_latticebond_omp.h"
 #include "pair_sph_quintic_viscous_omp.h"
 #endif
 
@@ -44,6 +44,12 @@ Pair *dem_latticebond_creator(LAMMPS *lmp)
 {
   return new PairDEMLatticeBond(lmp);
 }
+#if defined(SPHDEM_OMP)
+Pair *dem_latticebond_omp_creator(LAMMPS *lmp)
+{
+  return new PairDEMLatticeBondOMP(lmp);
+}
+#endif
 Fix *stability_guard_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixStabilityGuard(lmp, argc, argv);
@@ -92,17 +98,23 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v1 = (lammpsplugin_factory1 *) &dem_latticebond_creator;
   (*register_plugin)(&plugin, lmp);
 
+#if defined(SPHDEM_OMP)
+  plugin.style = "pair";
+  plugin.name = "dem/latticebond/omp";
+  plugin.info = "SPHDEM dem/latticebond on OpenMP threads (package omp, -sf omp)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &dem_latticebond_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
+
   plugin.style = "pair";
   plugin.name = "sph-dem/coupled";
-  plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type "
-                "pair (KAU13 sec. 2.3)";
+  plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type pair (KAU13 sec. 2.3)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_dem_coupled_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "wall/dem";
-  plugin.info = "SPHDEM planar elastic walls, displacement or force controlled "
-                "(KAU13 eq. 18)";
+  plugin.info = "SPHDEM planar elastic walls, displacement or force controlled (KAU13 eq. 18)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_dem_creator;
   (*register_plugin)(&plugin, lmp);
 

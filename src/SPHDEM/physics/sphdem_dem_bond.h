@@ -34,6 +34,10 @@ namespace SPHDEM {
 struct DEMBondLaw {
   // stiffness of a particle pair
   static inline double kij(double k, double ri, double rj) { return 0.5 * k * (ri + rj); }
+  // the same from the per-type-pair constant khalf(k), for the force loops: equal to kij() bit
+  // for bit, since 0.5 * k * (ri + rj) is (0.5 * k) * (ri + rj)
+  static inline double khalf(double k) { return 0.5 * k; }
+  static inline double kij_half(double kh, double radsum) { return kh * radsum; }
 
   // bond: fpair (F_i = fpair * x_ij) and energy
   static inline double bond_fpair(double kij, double r, double r0) { return -kij * (r - r0) / r; }
@@ -42,7 +46,13 @@ struct DEMBondLaw {
     const double s = r - r0;
     return 0.5 * kij * s * s;
   }
-  static inline bool broken(double r, double r0, double eps_b) { return r > (1.0 + eps_b) * r0; }
+  // the longest intact bond, rbreak = (1 + eps_b) r0; broken once r > rbreak
+  static inline double break_length(double r0, double eps_b) { return (1.0 + eps_b) * r0; }
+  static inline bool broken_at(double r, double rbreak) { return r > rbreak; }
+  static inline bool broken(double r, double r0, double eps_b)
+  {
+    return broken_at(r, break_length(r0, eps_b));
+  }
 
   // contact: repulsive only; call while r < radsum
   static inline double contact_fpair(double kij, double r, double radsum)
