@@ -1,5 +1,5 @@
-# fix stability/guard's speed and mach bounds (examples/stability, finding 3): LAMMPS-in-the-loop
-# gtest. Included from unittest/CMakeLists.txt, after SPHDEM_TEST_ENV is defined.
+# fix stability/guard's speed and Mach bounds and its local checks on every step
+# (examples/stability, finding 3): LAMMPS-in-the-loop gtest. Included from unittest/CMakeLists.txt, after SPHDEM_TEST_ENV is defined.
 add_executable(test_lammps_guard ${CMAKE_CURRENT_LIST_DIR}/test_lammps_guard.cpp
                                  ${CMAKE_CURRENT_LIST_DIR}/lammps_test_main.cpp)
 target_link_libraries(test_lammps_guard PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)

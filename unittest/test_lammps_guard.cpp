@@ -61,10 +61,11 @@ void expect_has(const std::string &err, const std::vector<std::string> &parts)
 }    // namespace
 
 // above the bound: stopped at the first check, the error names atom 13, its type, the step,
-// the speed (5 m/s, still ~5 after a few steps) and the bound
+// the speed (5 m/s, still ~5 after a few steps) and the bound (local 0: the full check every 5
+// steps only; by default the speed is checked on every step, GuardLocal below)
 TEST(GuardSpeed, StopsAFastParticleWithItsIdSpeedAndBound)
 {
-  const std::string err = run_with("fix g all stability/guard 5 speed 1.0");
+  const std::string err = run_with("fix g all stability/guard 5 speed 1.0 local 0");
   expect_has(err,
              {"Fix stability/guard: atom 13 (type 1) at step 5: speed |v| = ", "> bound 1 ",
               "reduce the time step"});
@@ -193,4 +194,145 @@ TEST(GuardDensity, SkipsDEMTypesWithoutSPHMaterial)
   EXPECT_EQ(coupled("variable none equal 0"), "");
   const std::string err = coupled("set atom 5 sph/rho 1100.0");
   expect_has(err, {"atom 5", "(type 1)", "density ratio"});
+}
+
+// ---- the local checks on every step (examples/stability, the former KNOWN #1: runs that blew
+// up between two full checks at N >= 100). Non-finite x, v, rho and the speed and Mach bounds
+// are checked on every step (local N2, default 1); the density ratio and the region only every
+// N steps.
+
+namespace {
+
+// the scene with the guard, a healthy run of 7 steps, then `kick` (a command, or a change made
+// through the Atom class), then `nstep` more steps; returns LAMMPS's error ("" if none)
+template <typename Kick>
+std::string kicked_run(const std::string &guard, Kick kick, int nstep = 200)
+{
+  Lammps L;
+  try {
+    L.cmds(scene());
+    L.cmd(guard);
+    L.cmd("run 7 post no");
+    kick(L);
+    L.cmd("run " + std::to_string(nstep) + " post no");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string kicked_cmd(const std::string &guard, const std::string &kick, int nstep = 200)
+{
+  return kicked_run(
+      guard,
+      [&](Lammps &L) {
+        L.cmd(kick);
+      },
+      nstep);
+}
+
+}    // namespace
+
+// a particle made fast after step 7 is stopped at step 8, a step that is not a multiple of
+// N = 100, with the speed message of the full check (atom, type, step, speed, bound, x, v)
+TEST(GuardLocal, SpeedIsCheckedOnEveryStep)
+{
+  const std::string err =
+      kicked_cmd("fix g all stability/guard 100 speed 6.0", "set atom 13 vx 50.0");
+  expect_has(err,
+             {"Fix stability/guard: atom 13 (type 1) at step 8: speed |v| = ", "> bound 6 ",
+              "(x = ", ", v = ", "reduce the time step"});
+  const auto at = err.find("speed |v| = ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::stod(err.substr(at + 12)), 50.0, 0.5) << err;
+  // the same with local 1 given; with local 3 at the next multiple of 3, step 9
+  expect_has(kicked_cmd("fix g all stability/guard 100 speed 6.0 local 1", "set atom 13 vx 50.0"),
+             {"atom 13 (type 1) at step 8: speed |v|"});
+  expect_has(kicked_cmd("fix g all stability/guard 100 speed 6.0 local 3", "set atom 13 vx 50.0"),
+             {"atom 13 (type 1) at step 9: speed |v|"});
+  // local 0: only the full check, at step 100 (the behaviour before the local checks)
+  expect_has(kicked_cmd("fix g all stability/guard 100 speed 6.0 local 0", "set atom 13 vx 50.0"),
+             {"atom 13 (type 1) at step 100: speed |v|"});
+  // the Mach bound is a speed bound too: checked on every step
+  expect_has(kicked_cmd("fix g all stability/guard 100 mach 0.6", "set atom 13 vx 50.0"),
+             {"atom 13 (type 1) at step 8: Mach number |v|/c0 = ", "> bound 0.6 "});
+}
+
+// a non-finite velocity or density (NaN, set through the Atom class after step 7) is stopped on
+// step 8, not a check step of N = 100. Within the step the pair style spreads the NaN to the
+// neighbours (and through the neighbour chain), so the atom named is the first one in the local
+// order with a non-finite value; what the test asserts is the step and the non-finite message.
+// (An infinite velocity moves the atom to an infinite position within the step, which LAMMPS's
+// own "Non-numeric atom coords" stops at the reneighbouring before the end of the step.)
+TEST(GuardLocal, NonFiniteIsCheckedOnEveryStep)
+{
+  for (const int which : {0, 1}) {
+    const std::string err = kicked_run("fix g all stability/guard 100", [&](Lammps &L) {
+      const int i = L.atom()->map(13);
+      ASSERT_GE(i, 0);
+      if (which == 0)
+        L.atom()->v[i][1] = std::nan("");
+      else
+        L.atom()->rho[i] = std::nan("");
+    });
+    expect_has(err,
+               {"Fix stability/guard: atom ",
+                "at step 8: ", " = nan (x = ", "reduce the time step or check the set-up"});
+    EXPECT_EQ(err.find("> bound"), std::string::npos) << err;
+    EXPECT_TRUE(err.find("position = nan") != std::string::npos ||
+                err.find("velocity = nan") != std::string::npos ||
+                err.find("density = nan") != std::string::npos)
+        << err;
+  }
+  // local 0: not before the full check at step 100
+  const std::string err = kicked_run("fix g all stability/guard 100 local 0", [](Lammps &L) {
+    L.atom()->v[L.atom()->map(13)][1] = std::nan("");
+  });
+  expect_has(err, {"Fix stability/guard: atom ", "at step 100: ", " = nan (x = "});
+}
+
+// the density ratio and the region are full checks: a density 10 % off rho0 set after step 7
+// is stopped at step 10 (N), not at step 8
+TEST(GuardLocal, DensityRatioOnlyOnTheFullCheck)
+{
+  const std::string err =
+      kicked_cmd("fix g all stability/guard 10 density 0.05", "set atom 5 sph/rho 1100.0");
+  expect_has(err, {"atom 5 (type 1) at step 10: density ratio rho/rho0 = "});
+}
+
+// a healthy run: the local checks never fire (N = 100, speed and Mach bounds above atom 13's
+// 5 m/s, 250 steps), and the run with the guard is bitwise the run without it
+TEST(GuardLocal, HealthyRunGoesOnUnchanged)
+{
+  EXPECT_EQ(run_with("fix g all stability/guard 100 speed 6.0 mach 0.9 density 0.5", 250), "");
+  EXPECT_EQ(run_with("fix g all stability/guard 7 speed 6.0 local 3", 250), "");
+  std::vector<std::vector<double>> state[2];
+  for (int with = 0; with < 2; with++) {
+    Lammps L;
+    L.cmds(scene());
+    if (with) L.cmd("fix g all stability/guard 100 speed 6.0 mach 0.9 density 0.5");
+    L.cmd("run 150 post no");
+    auto *a = L.atom();
+    for (int tag = 1; tag <= 64; tag++) {
+      const int i = a->map(tag);
+      ASSERT_GE(i, 0);
+      state[with].push_back({a->x[i][0], a->x[i][1], a->v[i][0], a->v[i][1], a->rho[i]});
+    }
+  }
+  EXPECT_EQ(state[0], state[1]);
+}
+
+TEST(GuardLocal, BadArguments)
+{
+  auto cmds = scene();
+  cmds.push_back("fix g all stability/guard 10 local -1");
+  expect_has(error_of(cmds), {"local interval must be >= 0, got -1"});
+  cmds.back() = "fix g all stability/guard 10 local";
+  expect_has(error_of(cmds), {"stability/guard local"});
+  cmds.back() = "fix g all stability/guard 10 local yes";
+  EXPECT_NE(error_of(cmds), "");
+  // local 0 and a large interval are fine
+  cmds.back() = "fix g all stability/guard 10 speed 6 local 0";
+  cmds.push_back("run 20 post no");
+  EXPECT_EQ(error_of(cmds), "");
 }

@@ -107,8 +107,9 @@ KNOWN = [
 # anything else or finishes (then README.md, the doc page and CAUGHT need updating).
 CAUGHT = {
     'sph_tg': ('speed |v|', 'the growing mode of the CFL-limited Taylor-Green run is stopped by the '
-               'speed bound of fix stability/guard (2 U: the vortex only decays) at ~4.85e4 steps, '
-               'while its density error is still far below the density bound'),
+               'speed bound of fix stability/guard (2 U: the vortex only decays) at ~4.78e4 steps (its '
+               'local check on every step; 48500 with only the full check every 100 steps), while its '
+               'density error is still far below the density bound'),
 }
 GUARD_ERR = re.compile(r'ERROR(?: on proc \d+)?: Fix stability/guard: atom (\d+) \(type (\d+)\) at step (\d+): '
                        r'(.+?) = (\S+)(?: > bound (\S+))? \(x = ')

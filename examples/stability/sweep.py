@@ -92,15 +92,13 @@ PANELS = [
      {'mu': 1e4}, 'column on plate (mu 1e4)\nguard interval N'),
 ]
 
-# Known violations of the claims (README.md "Findings"): (claim, predicate on a row, reason)
-# (The former KNOWN #1, damped lattices with zeta > 1 unstable at or below the undamped DEM limit
-# 0.2 sqrt(m_min/k_max), is gone since the decks predict the damped limit of pair dem/latticebond.)
-KNOWN = [
-    (2, lambda r: r['class'] == 'blown-up' and int(r['guardN']) > 1,
-     'guard interval N > 1: a fast instability (dt 3-4x the limit) carries particles out of a '
-     'fixed boundary (LAMMPS "Lost atoms") or to non-finite values between two checks; '
-     'with N = 1 every unstable run was caught'),
-]
+# Known violations of the claims (README.md "Findings"): (claim, predicate on a row, reason).
+# None is left. The former KNOWN #1 (damped lattices with zeta > 1 unstable at or below the
+# undamped DEM limit 0.2 sqrt(m_min/k_max)) is gone since the decks predict the damped limit of
+# pair dem/latticebond; the former KNOWN #1 after it (blow-ups at guard intervals N >= 100: "Lost
+# atoms" or non-finite values between two checks at dt 3-4x the limit) is gone since fix
+# stability/guard checks the non-finite values and the speed bounds on every step (local 1).
+KNOWN = []
 
 SPH_PC = re.compile(r'^fix sph/predcorr: timestep (\S+), limits: CFL (\S+), viscous (\S+), force (\S+)')
 GUARD = re.compile(r'ERROR(?: on proc \d+)?: Fix stability/guard: atom (\d+) \(type (\d+)\) at step (\d+): '
