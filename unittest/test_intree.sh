@@ -65,7 +65,13 @@ echo "ok: style_pair.h, style_fix.h, packages_*.h and lmpinstalledpkgs.h list SP
 # Unix Makefiles has a target <path without leading />.o for every source of liblammps
 targets=$(make -C "$dir" help | sed -n 's/^\.\.\. \(.*\.o\)$/\1/p')
 ours=$(printf '%s\n' "$targets" | grep "/src/SPHDEM/[^/]*\.o$" || true)
-nexpect=$(find "$sphdem/src/SPHDEM" -maxdepth 1 -name '*.cpp' ! -name 'sphdem_plugin.cpp' | wc -l)
+# without OPENMP (this build has only PKG_SPH) the /omp variants are neither compiled nor
+# registered
+nexpect=$(find "$sphdem/src/SPHDEM" -maxdepth 1 -name '*.cpp' ! -name 'sphdem_plugin.cpp' \
+  ! -name '*_omp.cpp' | wc -l)
+printf '%s\n' "$ours" | grep -q "_omp\." \
+  && fail "an SPHDEM /omp source is in liblammps without the OPENMP package"
+grep -q "_omp\.h" "$styles/style_pair.h" && fail "style_pair.h includes an /omp style without OPENMP"
 nours=$(printf '%s\n' "$ours" | grep -c . || true)
 [ "$nours" -eq "$nexpect" ] || fail "liblammps has $nours SPHDEM sources, expected $nexpect"
 printf '%s\n' "$ours" | grep -q sphdem_plugin && fail "sphdem_plugin.cpp must not be in liblammps"
