@@ -77,6 +77,14 @@ endif()
 include("${CMAKE_CURRENT_SOURCE_DIR}/Modules/StyleHeaderUtils.cmake")
 RegisterStyles("${SPHDEM_SOURCE_DIR}")
 RegisterPackages("${SPHDEM_SOURCE_DIR}")
+# ... and not their style headers (style_*.h and packages_*.h)
+if(NOT PKG_OPENMP)
+  foreach(_kind PAIR FIX PKGPAIR PKGFIX)
+    get_property(_hl GLOBAL PROPERTY ${_kind})
+    list(FILTER _hl EXCLUDE REGEX "^${SPHDEM_SOURCE_DIR}/.*_omp\\.h$")
+    set_property(GLOBAL PROPERTY ${_kind} "${_hl}")
+  endforeach()
+endif()
 set(_sphdem_counts)
 foreach(_kind PAIR FIX)
   get_property(_hl GLOBAL PROPERTY ${_kind})
@@ -94,15 +102,9 @@ message(STATUS "SPHDEM: in-tree package from ${SPHDEM_SOURCE_DIR} (style headers
 
 file(GLOB SPHDEM_SOURCES CONFIGURE_DEPENDS "${SPHDEM_SOURCE_DIR}/[^.]*.cpp")
 list(FILTER SPHDEM_SOURCES EXCLUDE REGEX "/sphdem_plugin\\.cpp$")
-# the /omp variants need LAMMPS's OPENMP package (-D PKG_OPENMP=on); without it, neither their
-# sources nor their style headers
+# the /omp variants need LAMMPS's OPENMP package (-D PKG_OPENMP=on): without it, not their sources
 if(NOT PKG_OPENMP)
   list(FILTER SPHDEM_SOURCES EXCLUDE REGEX "_omp\\.cpp$")
-  foreach(_kind PAIR FIX)
-    get_property(_hl GLOBAL PROPERTY ${_kind})
-    list(FILTER _hl EXCLUDE REGEX "^${SPHDEM_SOURCE_DIR}/.*_omp\\.h$")
-    set_property(GLOBAL PROPERTY ${_kind} "${_hl}")
-  endforeach()
 endif()
 
 function(sphdem_add_package_to_lammps)

@@ -3,7 +3,8 @@
 # configure a fresh LAMMPS build directory with only PKG_SPH and our include, check that the
 # generated style headers register every SPHDEM style, then compile our object files and the
 # three LAMMPS files that include the style headers (force, modify, lammps); not all of LAMMPS.
-# Also checks that PKG_SPH=off is refused with a clear message.
+# Also checks that PKG_SPH=off is refused with a clear message, and that with PKG_OPENMP the
+# /omp variants are registered and compile (and without it, are not there).
 #
 #   test_intree.sh CMAKE LAMMPS_SOURCE_DIR BUILD_DIR SPHDEM_SOURCE_DIR CXX CC [JOBS]
 set -euo pipefail
@@ -72,6 +73,8 @@ nexpect=$(find "$sphdem/src/SPHDEM" -maxdepth 1 -name '*.cpp' ! -name 'sphdem_pl
 printf '%s\n' "$ours" | grep -q "_omp\." \
   && fail "an SPHDEM /omp source is in liblammps without the OPENMP package"
 grep -q "_omp\.h" "$styles/style_pair.h" && fail "style_pair.h includes an /omp style without OPENMP"
+grep -q "SPHDEM/.*_omp\.h" "$styles/packages_pair.h" \
+  && fail "packages_pair.h lists an SPHDEM /omp style without OPENMP"
 nours=$(printf '%s\n' "$ours" | grep -c . || true)
 [ "$nours" -eq "$nexpect" ] || fail "liblammps has $nours SPHDEM sources, expected $nexpect"
 printf '%s\n' "$ours" | grep -q sphdem_plugin && fail "sphdem_plugin.cpp must not be in liblammps"
@@ -88,5 +91,25 @@ nobj=$(find "$dir/CMakeFiles/lammps.dir" -path '*/src/SPHDEM/*.cpp.o' | wc -l)
 [ "$nobj" -eq "$nexpect" ] || fail "$nobj SPHDEM objects built, expected $nexpect"
 t2=$(date +%s)
 echo "ok: compiled $nours SPHDEM objects and force/modify/lammps in $((t2 - t1)) s"
-echo "in-tree check took $((t2 - t0)) s"
+
+# --- 5. with the OPENMP package: the /omp variants are registered and compile --------------
+omp_srcs=$(find "$sphdem/src/SPHDEM" -maxdepth 1 -name '*_omp.cpp' | sort)
+rm -rf "$dir-omp"
+"$cmake" -S "$lmp_src/cmake" -B "$dir-omp" "${common[@]}" -DPKG_SPH=on -DPKG_OPENMP=on \
+  -DBUILD_OMP=ON > "$dir-omp.configure.log" 2>&1 \
+  || fail "configure with PKG_OPENMP failed (log: $dir-omp.configure.log)"
+otargets=$(make -C "$dir-omp" help | sed -n 's/^\.\.\. \(.*\.o\)$/\1/p')
+oours=$(printf '%s\n' "$otargets" | grep "/src/SPHDEM/[^/]*_omp\.o$" || true)
+for f in $omp_srcs; do
+  h=$(basename "$f" .cpp)
+  grep -qx "#include \"$h.h\"" "$dir-omp/styles/style_pair.h" || fail "style_pair.h lacks $h.h with OPENMP"
+  printf '%s\n' "$oours" | grep -q "/$h\.o$" || fail "$h.cpp is not in liblammps with OPENMP"
+done
+# shellcheck disable=SC2086
+printf '%s\n' $oours | xargs -P "$jobs" -n 1 make -C "$dir-omp" --no-print-directory \
+  > "$dir-omp.build.log" 2>&1 || fail "compile of the /omp variants failed (log: $dir-omp.build.log)"
+t3=$(date +%s)
+echo "ok: with OPENMP, $(printf '%s\n' "$oours" | grep -c .) /omp variants registered and compiled in $((t3 - t2)) s"
+rm -rf "$dir-omp"
+echo "in-tree check took $((t3 - t0)) s"
 echo "1 passed, 0 failed"
