@@ -782,7 +782,9 @@ void PairDEMLatticeBond::contact_loop(int iifrom, int iito, double **fthr, ThrDa
         F[2] = fpair * delz;
         if (EFLAG) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
       }
-      if (ds != DAMP_NONE && !(bonded && damp_bonds)) {
+      // damped as touching: map_partners kept a bonded pair only if it is (a dashpot, and not
+      // carried by its bond), so every candidate with a dashpot is
+      if (ds != DAMP_NONE) {
         const double xij[3] = {delx, dely, delz};
         const double vij[3] = {v[i].x - v[j].x, v[i].y - v[j].y, v[i].z - v[j].z};
         DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij,

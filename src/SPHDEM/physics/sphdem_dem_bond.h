@@ -33,11 +33,10 @@ namespace SPHDEM {
 
 struct DEMBondLaw {
   // stiffness of a particle pair
-  static inline double kij(double k, double ri, double rj) { return 0.5 * k * (ri + rj); }
-  // the same from the per-type-pair constant khalf(k), for the force loops: equal to kij() bit
-  // for bit, since 0.5 * k * (ri + rj) is (0.5 * k) * (ri + rj)
+  // from the per-type-pair constant khalf(k) = k/2 in the force loops: k_ij = khalf (r_i + r_j)
   static inline double khalf(double k) { return 0.5 * k; }
   static inline double kij_half(double kh, double radsum) { return kh * radsum; }
+  static inline double kij(double k, double ri, double rj) { return kij_half(khalf(k), ri + rj); }
 
   // bond: fpair (F_i = fpair * x_ij) and energy
   static inline double bond_fpair(double kij, double r, double r0) { return -kij * (r - r0) / r; }
@@ -49,10 +48,6 @@ struct DEMBondLaw {
   // the longest intact bond, rbreak = (1 + eps_b) r0; broken once r > rbreak
   static inline double break_length(double r0, double eps_b) { return (1.0 + eps_b) * r0; }
   static inline bool broken_at(double r, double rbreak) { return r > rbreak; }
-  static inline bool broken(double r, double r0, double eps_b)
-  {
-    return broken_at(r, break_length(r0, eps_b));
-  }
 
   // contact: repulsive only; call while r < radsum
   static inline double contact_fpair(double kij, double r, double radsum)
