@@ -52,6 +52,26 @@ std::string run_with(const std::string &guard, int nstep = 20)
   return error_of(cmds);
 }
 
+// x, y, vx, vy, rho of the 64 atoms (by ID) after nstep steps with the guard line (or none)
+std::vector<std::vector<double>> state_after(const std::string &guard, int nstep)
+{
+  Lammps L;
+  L.cmds(scene());
+  if (!guard.empty()) L.cmd(guard);
+  L.cmd("run " + std::to_string(nstep) + " post no");
+  auto *a = L.atom();
+  std::vector<std::vector<double>> state;
+  for (int tag = 1; tag <= 64; tag++) {
+    const int i = a->map(tag);
+    if (i < 0) {
+      ADD_FAILURE() << "atom " << tag << " is missing";
+      continue;
+    }
+    state.push_back({a->x[i][0], a->x[i][1], a->v[i][0], a->v[i][1], a->rho[i]});
+  }
+  return state;
+}
+
 void expect_has(const std::string &err, const std::vector<std::string> &parts)
 {
   for (const auto &p : parts)
@@ -107,20 +127,8 @@ TEST(GuardSpeed, MachBoundUsesTheSoundSpeedOfTheType)
 // the guard only observes: a run with it (below its bounds) is bitwise the run without it
 TEST(GuardSpeed, DoesNotChangeTheDynamics)
 {
-  std::vector<std::vector<double>> state[2];
-  for (int with = 0; with < 2; with++) {
-    Lammps L;
-    L.cmds(scene());
-    if (with) L.cmd("fix g all stability/guard 1 speed 6.0 mach 0.9 density 0.5");
-    L.cmd("run 50 post no");
-    auto *a = L.atom();
-    for (int tag = 1; tag <= 64; tag++) {
-      const int i = a->map(tag);
-      ASSERT_GE(i, 0);
-      state[with].push_back({a->x[i][0], a->x[i][1], a->v[i][0], a->v[i][1], a->rho[i]});
-    }
-  }
-  EXPECT_EQ(state[0], state[1]);
+  EXPECT_EQ(state_after("", 50),
+            state_after("fix g all stability/guard 1 speed 6.0 mach 0.9 density 0.5", 50));
 }
 
 TEST(GuardSpeed, BadArguments)
@@ -306,20 +314,8 @@ TEST(GuardLocal, HealthyRunGoesOnUnchanged)
 {
   EXPECT_EQ(run_with("fix g all stability/guard 100 speed 6.0 mach 0.9 density 0.5", 250), "");
   EXPECT_EQ(run_with("fix g all stability/guard 7 speed 6.0 local 3", 250), "");
-  std::vector<std::vector<double>> state[2];
-  for (int with = 0; with < 2; with++) {
-    Lammps L;
-    L.cmds(scene());
-    if (with) L.cmd("fix g all stability/guard 100 speed 6.0 mach 0.9 density 0.5");
-    L.cmd("run 150 post no");
-    auto *a = L.atom();
-    for (int tag = 1; tag <= 64; tag++) {
-      const int i = a->map(tag);
-      ASSERT_GE(i, 0);
-      state[with].push_back({a->x[i][0], a->x[i][1], a->v[i][0], a->v[i][1], a->rho[i]});
-    }
-  }
-  EXPECT_EQ(state[0], state[1]);
+  EXPECT_EQ(state_after("", 150),
+            state_after("fix g all stability/guard 100 speed 6.0 mach 0.9 density 0.5", 150));
 }
 
 TEST(GuardLocal, BadArguments)

@@ -1129,6 +1129,7 @@ double PairSPHQuinticViscous::memory_usage()
   double per_atom = 1.0 + (full ? ncomp : 1) + 2;
   if (full) per_atom += ncomp + 1 + (double) ngrad * nthr_alloc;
   if (adami) per_atom += 3 + (double) SPHDEM::AdamiBoundary::NSUM * nthr_alloc;
-  return (double) nmax * per_atom * sizeof(double) + (double) maxpair_i * 2 * sizeof(bigint) +
+  return (double) nmax * per_atom * sizeof(double) +
+      (double) maxpair_i * (sizeof(bigint) + sizeof(int)) +
       (double) maxpair * (sizeof(int) + sizeof(double));
 }
