@@ -5,8 +5,8 @@ Pure numpy (matplotlib for :mod:`sphdem.plot` only, imported on demand); no LAMM
 Modules: :mod:`~sphdem.dump` (dump frames), :mod:`~sphdem.records` (break log, bond log, fix print
 and fix ave/time files, intact bonds), :mod:`~sphdem.clusters` (fragments, boudins),
 :mod:`~sphdem.strain` (strain and strain rate from walls), :mod:`~sphdem.crack` (crack tip,
-length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.plot`
-(snapshots, panel rows, line plots).
+length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.stats` (trends over seeds
+with the packing's offset removed), :mod:`~sphdem.plot` (snapshots, panel rows, line plots).
 """
 from .clusters import cluster_labels, cluster_sizes, count_clusters
 from .crack import (aspect_ratio, break_through_time, crack_length, crack_opening, crack_tip,
@@ -14,6 +14,7 @@ from .crack import (aspect_ratio, break_through_time, crack_length, crack_openin
 from .dump import Frame, iter_dump, read_dump
 from .profiles import bin_profile, relative_errors
 from .records import (intact_bonds, read_ave_time, read_bondlog, read_breaklog, read_history)
+from .stats import fixed_effects, largest_decrease, pooled_slope
 from .strain import engineering_strain, strain_rate, true_strain, wall_gap
 
 __version__ = '0.1.0'
@@ -24,7 +25,8 @@ __all__ = ['Frame', 'iter_dump', 'read_dump',
            'wall_gap', 'engineering_strain', 'true_strain', 'strain_rate',
            'crack_tip', 'tip_history', 'tip_depth', 'crack_length', 'break_through_time',
            'crack_opening', 'aspect_ratio',
-           'bin_profile', 'relative_errors']
+           'bin_profile', 'relative_errors',
+           'fixed_effects', 'pooled_slope', 'largest_decrease']
 
 
 def __getattr__(name):
