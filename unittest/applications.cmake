@@ -11,13 +11,15 @@ add_test(NAME deck.boudinage.reduced
 set_tests_properties(deck.boudinage.reduced PROPERTIES LABELS "deck;coupled;boudinage"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
 
-# hydraulic fracturing: every run starts its crack at the notch, the notch pressure exceeds the
-# confining stress and the crack breaks through (--check-physics), for mu = 1e-3, 0.1, 5 Pa s. The
-# trends of issue 6 (break-through time non-decreasing, aspect ratio non-increasing in mu) are
-# printed but not asserted: the model does not show them robustly (examples/hydrofracture/README)
+# hydraulic fracturing, three packings (seeds 2013, 1, 2) x mu = 1e-3, 0.1, 5 Pa s: every run
+# starts its crack at the notch after the pump started, the notch pressure exceeds the confining
+# stress and the crack breaks through (--check-physics); with the packing's offset removed, the
+# pooled d ln t_break / d ln mu lies in [0, 0.25] and exceeds 2 standard errors, and no decrease
+# between neighbouring mu exceeds 2 standard errors (--check-trend). The aspect-ratio criterion
+# is not asserted: the model does not show it (examples/hydrofracture/README.md)
 add_test(NAME deck.hydrofracture.reduced
-  COMMAND ${SPHDEM_PYTHON} ${_ex}/hydrofracture/sweep.py --mus ci --jobs 2
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/hydrofracture/sweep.py --mus ci --seeds 2013,1,2 --jobs 2
           --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/hydrofracture_reduced
-          --check-physics)
+          --check-physics --check-trend)
 set_tests_properties(deck.hydrofracture.reduced PROPERTIES LABELS "deck;coupled;hydrofracture"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)

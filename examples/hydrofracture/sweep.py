@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Hydraulic-fracturing sweep over the fluid viscosity (KAU13 sec. 5, Fig. 12-16).
+"""Hydraulic-fracturing sweep over the fluid viscosity (KAU13 sec. 5, Fig. 12-16), on one or more
+random packings.
 
-    sweep.py [--mus paper|ci|m1,m2,...] [--res 1] [--jobs 2] [--np 1] [--lmp build/lmp]
-             [--out DIR] [--check] [--analyse-only] [--snap-mu 0.5] [--matfile F]
-             [--var NAME VALUE ...]
+    sweep.py [--mus paper|ci|m1,m2,...] [--seeds 2013[,1,2...]] [--res 1] [--jobs 2] [--np 1]
+             [--lmp build/lmp] [--out DIR] [--check] [--check-trend] [--check-physics]
+             [--analyse-only] [--snap-mu 0.5] [--matfile F] [--var NAME VALUE ...]
 
-Runs in.hydrofracture for every mu (in parallel), analyses each run (analyse.py) and writes to
-DIR:
+Runs in.hydrofracture for every mu (in parallel) and packing seed, analyses each run
+(analyse.py) and writes, per seed (in DIR, or in DIR/seedS with several seeds):
   hydrofracture.csv  mu, first break, break-through time, peak notch pressure, crack length,
                      largest opening and aspect ratio at the common time t_ar, wall time; the
                      fitted d ln t / d ln mu against the KGD exponent 1/4
@@ -17,15 +18,24 @@ DIR:
   fig12_sequence.png        snapshots of the run at --snap-mu (rock coloured by horizontal
                             displacement, fluid blue) at six times up to break-through
   fig13_compare.png         the lowest and highest mu side by side at t_ar
+and, with several seeds, in DIR:
+  ensemble.csv       per mu the effect t(mu)/t(mu_0) for the same packing (the two-way fit
+                     ln t = a_seed + b_mu of sphdem.stats), its standard error, every seed's time;
+                     the pooled d ln t / d ln mu with its standard error; the largest decrease
+                     between neighbouring mu in standard errors
+  fig15_ensemble.png        the effect against mu, each seed divided by its offset, KGD mu^(1/4)
 Times count from the start of pumping. t_ar is halfway between the latest first break and the
-earliest break-through of the sweep: every crack has started and is still growing.
+earliest break-through of the seed's sweep: every crack has started and is still growing.
 --mus paper is KAU13's 12 viscosities (1-2-5 series, 1e-3 ... 5 Pa s); ci is 1e-3, 0.1, 5.
-With --check the pass criteria of issue 6 are asserted: the break-through time does not
-decrease with mu, and the aspect ratio does not increase with mu.
+--check asserts the pass criteria of issue 6 literally: the break-through time (with several
+seeds: its effect) does not decrease with mu, and the aspect ratio does not increase with mu.
+--check-trend (several seeds) asserts their statistical form: the pooled exponent lies in
+[0, 0.25] and exceeds 2 standard errors, and no decrease between neighbouring mu exceeds 2
+standard errors. --check-physics asserts that every run starts its crack at the notch after the
+pump started, exceeds the confining stress and breaks through, without an ERROR.
 """
 import argparse
 import concurrent.futures as cf
-import math
 import os
 import subprocess
 import sys
@@ -84,10 +94,13 @@ def slope(x, y):
     return float(np.polyfit(x, y, 1)[0])
 
 
-def main():
+def parse():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--mus', default='ci')
+    ap.add_argument('--seeds', default='2013',
+                    help='packing seeds, comma separated (default 2013); with more than one, each '
+                         'seed is a sweep in DIR/seedS and DIR/ensemble.csv gives the statistics')
     ap.add_argument('--res', type=float, default=1)
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--np', type=int, default=1)
@@ -95,8 +108,14 @@ def main():
     ap.add_argument('--out', default='hydrofracture_out')
     ap.add_argument('--snap-mu', type=float, default=None)
     ap.add_argument('--check', action='store_true',
-                    help='assert the trends of issue 6 (t_break non-decreasing, aspect ratio '
-                         'non-increasing with mu)')
+                    help='assert the trends of issue 6 literally: t_break (with several seeds: '
+                         'its effect, packing offsets removed) non-decreasing and the (seed-mean) '
+                         'aspect ratio non-increasing in mu')
+    ap.add_argument('--check-trend', action='store_true',
+                    help='with several seeds: assert that the pooled d ln t_break / d ln mu '
+                         '(packing offsets removed) lies in [0, 0.25] and exceeds 2 standard '
+                         'errors, and that no decrease between neighbouring mu exceeds 2 '
+                         'standard errors')
     ap.add_argument('--check-physics', action='store_true',
                     help='assert what every run must show: the crack starts at the notch tip, '
                          'the notch pressure exceeds the confining stress before the first '
@@ -106,17 +125,21 @@ def main():
                     help='another deck variable, e.g. --var fres 3')
     ap.add_argument('--matfile', default=os.path.join(HERE, '..', '..', 'potentials',
                                                       'hydrofracture.mat'))
-    a = ap.parse_args()
-    mus = MUS[a.mus] if a.mus in MUS else [float(m) for m in a.mus.split(',')]
-    os.makedirs(a.out, exist_ok=True)
-    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), mu, a.res, a.np, not a.analyse_only,
-             os.path.abspath(a.matfile), [w for nv in a.var for w in ('-var', *nv)]) for mu in mus]
+    return ap.parse_args()
+
+
+def sweep(a, mus, out, seed):
+    """One packing (seed): run every mu, analyse, write DIR/hydrofracture.csv and the figures."""
+    os.makedirs(out, exist_ok=True)
+    extra = [w for nv in a.var for w in ('-var', *nv)] + ['-var', 'seed', str(seed)]
+    jobs = [(os.path.abspath(a.lmp), os.path.abspath(out), mu, a.res, a.np, not a.analyse_only,
+             os.path.abspath(a.matfile), extra) for mu in mus]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         runs = list(ex.map(run_one, jobs))
 
     failed = [r['mu'] for r in runs if r['rc'] != 0]
     if failed:
-        print(f'runs that stopped with an ERROR (see their log.lammps): mu {failed}')
+        print(f'seed {seed}: runs that stopped with an ERROR (see their log.lammps): mu {failed}')
     first = [analyse.analyse(r['dir']) for r in runs]
     tbt = np.array([f['t_break'] for f in first])
     tfirst = np.array([f['t_first'] for f in first])
@@ -133,10 +156,10 @@ def main():
         lines.append(f"{mu:g},{r['t_first']:.6g},{r['t_break']:.6g},{r['p_peak']:.4g},"
                      f"{r['t_aspect']:.6g},{r['length']:.4g},{r['opening']:.4g},"
                      f"{r['aspect']:.4g},{run['wall']:.1f}")
-    lines.append(f'# d ln t_break / d ln mu = {st:.4f} (least squares; KGD viscosity-dominated: '
-                 f'0.25, toughness-dominated: 0); t_break ratio max/min = '
+    lines.append(f'# seed {seed}: d ln t_break / d ln mu = {st:.4f} (least squares; KGD '
+                 f'viscosity-dominated: 0.25, toughness-dominated: 0); t_break ratio max/min = '
                  f'{np.nanmax(tbt) / np.nanmin(tbt):.3f}')
-    with open(os.path.join(a.out, 'hydrofracture.csv'), 'w') as fh:
+    with open(os.path.join(out, 'hydrofracture.csv'), 'w') as fh:
         fh.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
 
@@ -145,24 +168,26 @@ def main():
     for mu, r in zip(mus, res):
         t, dpt = r['tip_times'], r['tip_depth']
         series.append((np.r_[0.0, t] * 1e3, np.r_[0.0, dpt] * 1e3, f'mu = {mu:g}', '-'))
-    sphdem.plot.line_plot(os.path.join(a.out, 'fig14_tip_depth.png'), series,
+    sphdem.plot.line_plot(os.path.join(out, 'fig14_tip_depth.png'), series,
                           xlabel='time (ms)', ylabel='crack-tip depth below the notch (mm)',
                           markers=False)
     # Fig. 15: break-through time against mu
     m = np.array(mus)[ok_t]
-    mref = np.array([m[0], m[-1]])
-    sphdem.plot.line_plot(os.path.join(a.out, 'fig15_breakthrough.png'),
-                          [(m, tbt[ok_t] * 1e3, f'SPHDEM (slope {st:.3f})', 'ko-'),
-                           (mref, tbt[ok_t][0] * 1e3 * (mref / m[0]) ** 0.25, 'KGD mu^1/4', 'b--')],
-                          xlabel='viscosity mu (Pa s)', ylabel='break-through time (ms)',
-                          logx=True, logy=True)
+    if len(m):
+        mref = np.array([m[0], m[-1]])
+        sphdem.plot.line_plot(os.path.join(out, 'fig15_breakthrough.png'),
+                              [(m, tbt[ok_t] * 1e3, f'SPHDEM (slope {st:.3f})', 'ko-'),
+                               (mref, tbt[ok_t][0] * 1e3 * (mref / m[0]) ** 0.25, 'KGD mu^1/4',
+                                'b--')],
+                              xlabel='viscosity mu (Pa s)', ylabel='break-through time (ms)',
+                              logx=True, logy=True)
     # Fig. 16: aspect ratio at t_ar
-    sphdem.plot.line_plot(os.path.join(a.out, 'fig16_aspect.png'),
+    sphdem.plot.line_plot(os.path.join(out, 'fig16_aspect.png'),
                           [(mus, ar, f'at t = {t_ar * 1e3:.3g} ms', 'ko-')],
                           xlabel='viscosity mu (Pa s)', ylabel='crack aspect ratio (length/opening)',
                           logx=True)
     # notch pressure
-    sphdem.plot.line_plot(os.path.join(a.out, 'notch_pressure.png'),
+    sphdem.plot.line_plot(os.path.join(out, 'notch_pressure.png'),
                           [(r['hist']['time'] * 1e3, r['hist']['pnotch'] / 1e6, f'mu = {mu:g}', '-')
                            for mu, r in zip(mus, res)],
                           xlabel='time (ms)', ylabel='mean fluid pressure in the notch (MPa)',
@@ -172,16 +197,16 @@ def main():
     fr = res[ks]['frames']
     pick = sorted(set(np.linspace(0, len(fr) - 1, 6).round().astype(int)))
     dt = res[ks]['t_aspect'] / max(fr[res[ks]['frame']].timestep, 1)
-    panels([fr[k] for k in pick], os.path.join(a.out, 'fig12_sequence.png'),
+    panels([fr[k] for k in pick], os.path.join(out, 'fig12_sequence.png'),
            [f'mu = {mus[ks]:g}: {fr[k].timestep * dt * 1e3:.2f} ms' for k in pick], 2.6)
     lo, hi = 0, len(mus) - 1
     panels([res[lo]['frames'][res[lo]['frame']], res[hi]['frames'][res[hi]['frame']]],
-           os.path.join(a.out, 'fig13_compare.png'),
+           os.path.join(out, 'fig13_compare.png'),
            [f'mu = {mus[lo]:g} at {t_ar * 1e3:.3g} ms', f'mu = {mus[hi]:g} at {t_ar * 1e3:.3g} ms'],
            4.0)
 
+    bad = [f'seed {seed} mu {mu:g}: the run stopped with an ERROR' for mu in failed]
     if a.check_physics:
-        bad = [f'mu {mu:g}: the run stopped with an ERROR' for mu in failed]
         for mu, r in zip(mus, res):
             g = r['geometry']
             h = r['hist']
@@ -189,29 +214,124 @@ def main():
             p_pre = float(np.max(h['pnotch'][pre])) if pre.any() else 0.0
             start = r['tip_depth'][0] if len(r['tip_depth']) else float('nan')
             if not np.isfinite(r['t_break']):
-                bad.append(f'mu {mu:g}: no break-through')
+                bad.append(f'seed {seed} mu {mu:g}: no break-through')
             if not (start <= 3.0 * g['dx']):
-                bad.append(f'mu {mu:g}: first crack tip {start:.3g} m below the notch tip')
+                bad.append(f'seed {seed} mu {mu:g}: first crack tip {start:.3g} m below the '
+                           f'notch tip')
+            if not (r['t_first'] > 0.0):
+                bad.append(f'seed {seed} mu {mu:g}: first break {r["t_first"]:.3g} s, before '
+                           f'pumping started')
             if not (r['p_peak'] > g['sigc']):
-                bad.append(f'mu {mu:g}: peak notch pressure {r["p_peak"]:.3g} Pa below the '
-                           f'confining stress {g["sigc"]:.3g} Pa')
-            print(f'mu {mu:g}: crack starts {start * 1e3:.3f} mm below the notch tip, notch '
-                  f'pressure before it {p_pre:.4g} Pa, peak {r["p_peak"]:.4g} Pa, confining '
-                  f'{g["sigc"]:.4g} Pa, break-through {r["t_break"] * 1e3:.4g} ms')
+                bad.append(f'seed {seed} mu {mu:g}: peak notch pressure {r["p_peak"]:.3g} Pa '
+                           f'below the confining stress {g["sigc"]:.3g} Pa')
+            print(f'seed {seed} mu {mu:g}: crack starts {start * 1e3:.3f} mm below the notch tip '
+                  f'{r["t_first"] * 1e3:.4g} ms after the pump started, notch pressure before it '
+                  f'{p_pre:.4g} Pa, peak {r["p_peak"]:.4g} Pa, confining {g["sigc"]:.4g} Pa, '
+                  f'break-through {r["t_break"] * 1e3:.4g} ms')
+    return dict(seed=seed, tbt=tbt, tfirst=tfirst, ar=ar, st=st, t_ar=t_ar, bad=bad)
+
+
+def ensemble(out, mus, per):
+    """Statistics over the seeds (sphdem.stats): the packing's offset removed by the two-way fit
+    ln t = a_seed + b_mu, the effect exp(b) = t(mu)/t(mu_0) for the same packing, the pooled slope
+    d ln t / d ln mu and the largest decrease between neighbouring mu in standard errors. Writes
+    DIR/ensemble.csv and DIR/fig15_ensemble.png."""
+    T = np.array([p['tbt'] for p in per])                   # seeds x mus
+    A = np.array([p['ar'] for p in per])
+    seeds = [p['seed'] for p in per]
+    fe = sphdem.fixed_effects(T)
+    beta, se = sphdem.pooled_slope(mus, T)
+    z, kz = sphdem.largest_decrease(fe)
+    se_b = np.sqrt(np.diag(fe['cov']))
+    n = np.sum(np.isfinite(T), axis=0)
+    with np.errstate(invalid='ignore'):
+        amean = np.array([np.nanmean(c) if np.isfinite(c).any() else np.nan for c in A.T])
+    lines = ['mu,n,effect,effect_se,' + ','.join(f't_break_seed{s}' for s in seeds)
+             + ',aspect_mean']
+    for k, mu in enumerate(mus):
+        lines.append(f'{mu:g},{n[k]},{fe["effect"][k]:.4f},{fe["effect"][k] * se_b[k]:.4f},'
+                     + ','.join(f'{T[i, k]:.6g}' for i in range(len(seeds)))
+                     + f',{amean[k]:.4g}')
+    sub = ''
+    if len(mus) >= 6:
+        h = len(mus) // 2
+        b1, s1 = sphdem.pooled_slope(mus, T, 0, h)
+        b2, s2 = sphdem.pooled_slope(mus, T, h)
+        sub = (f'; mu {mus[0]:g}-{mus[h - 1]:g}: {b1:.4f} +- {s1:.4f}, mu {mus[h]:g}-{mus[-1]:g}: '
+               f'{b2:.4f} +- {s2:.4f}')
+    lines.append(f'# effect = t_break(mu) / t_break(mu {mus[0]:g}) for the same packing (fit ln t '
+                 f'= a_seed + b_mu over {int(n.sum())} runs, residual sd of ln t {fe["sigma"]:.4f}, '
+                 f'packing offsets ' + ', '.join(f'{o:.3f}' for o in fe['offset'] / fe['offset'][0])
+                 + ')')
+    lines.append(f'# pooled d ln t_break / d ln mu = {beta:.4f} +- {se:.4f}{sub}; KGD '
+                 f'viscosity-dominated 0.25, toughness-dominated 0; per seed: '
+                 + ', '.join(f'{p["seed"]}: {p["st"]:.4f}' for p in per))
+    lines.append(f'# largest decrease between neighbouring mu: {z:.2f} standard errors (mu '
+                 f'{mus[kz]:g} to {mus[kz + 1]:g})')
+    with open(os.path.join(out, 'ensemble.csv'), 'w') as fh:
+        fh.write('\n'.join(lines) + '\n')
+    print('\n'.join(lines))
+    fig, ax = sphdem.plot.new_figure(5.0, 3.5)
+    for p, o in zip(per, fe['offset']):
+        ax.plot(mus, p['tbt'] / o, '.', ms=4, alpha=0.7, label=f'seed {p["seed"]} / its offset')
+    ax.errorbar(mus, fe['effect'], yerr=fe['effect'] * se_b, fmt='ko-', ms=3, capsize=2,
+                label=f'effect of mu (pooled slope {beta:.3f} ± {se:.3f})')
+    mref = np.array([mus[0], mus[-1]])
+    ax.plot(mref, fe['effect'][-1] * (mref / mus[-1]) ** 0.25, 'b--', label='KGD mu^1/4')
+    ax.set_xscale('log')
+    ax.set_xlabel('viscosity mu (Pa s)')
+    ax.set_ylabel(f't_break / t_break(mu = {mus[0]:g}), same packing')
+    ax.legend(fontsize=7)
+    ax.grid(True, which='both', alpha=0.3)
+    fig.tight_layout()
+    sphdem.plot.save(fig, os.path.join(out, 'fig15_ensemble.png'), dpi=100)
+    return dict(T=T, fe=fe, beta=beta, se=se, z=z, amean=amean)
+
+
+def main():
+    a = parse()
+    mus = MUS[a.mus] if a.mus in MUS else [float(m) for m in a.mus.split(',')]
+    seeds = [int(s) for s in a.seeds.split(',')]
+    per = [sweep(a, mus, a.out if len(seeds) == 1 else os.path.join(a.out, f'seed{s}'), s)
+           for s in seeds]
+    e = ensemble(a.out, mus, per) if len(seeds) > 1 else None
+    if e is not None:
+        tbt, ar, st = e['fe']['effect'], e['amean'], e['beta']
+    else:
+        tbt, ar, st = per[0]['tbt'], per[0]['ar'], per[0]['st']
+    bad = [b for p in per for b in p['bad']]
+    if a.check_physics:
         if bad:
             print('check-physics FAILED: ' + '; '.join(bad))
             sys.exit(1)
-        print('check-physics: every run starts its crack at the notch, exceeds the confining '
-              'stress and breaks through')
+        print('check-physics: every run starts its crack at the notch after the pump started, '
+              'exceeds the confining stress and breaks through')
+    fails = []
     if a.check:
-        okt = bool(np.all(np.diff(tbt) >= 0)) and bool(np.all(ok_t))
+        okt = bool(np.all(np.diff(tbt) >= 0)) and bool(np.all(np.isfinite(tbt)))
         oka = bool(np.all(np.diff(ar) <= 0))
-        print(f'check: break-through times {np.round(tbt * 1e3, 4).tolist()} ms for mu {mus}: '
+        what = (f'break-through times {np.round(tbt * 1e3, 4).tolist()} ms' if e is None else
+                f'break-through time effects {np.round(tbt, 4).tolist()}')
+        print(f'check: {what} for mu {mus}: '
               f'{"non-decreasing" if okt else "NOT non-decreasing"}; exponent {st:.4f}')
         print(f'check: aspect ratios {np.round(ar, 3).tolist()}: '
               f'{"non-increasing" if oka else "NOT non-increasing"}')
         if not (okt and oka):
-            sys.exit(1)
+            fails.append('check')
+    if a.check_trend:
+        if e is None:
+            print('check-trend needs at least two seeds')
+            sys.exit(2)
+        okb = 0.0 <= e['beta'] <= 0.25 and e['beta'] > 2.0 * e['se']
+        okz = e['z'] < 2.0
+        print(f'check-trend: pooled d ln t_break / d ln mu = {e["beta"]:.4f} +- {e["se"]:.4f}: '
+              f'{"in [0, 0.25] and above 2 standard errors" if okb else "NOT in [0, 0.25] above 2 standard errors"}; '
+              f'largest decrease between neighbouring mu {e["z"]:.2f} standard errors: '
+              f'{"below 2" if okz else "NOT below 2"}')
+        if not (okb and okz):
+            fails.append('check-trend')
+    if fails:
+        sys.exit(1)
 
 
 if __name__ == '__main__':
