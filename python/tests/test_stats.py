@@ -36,6 +36,19 @@ class TestFixedEffects(unittest.TestCase):
         se = np.sqrt(np.diag(fe['cov'])[1:])
         np.testing.assert_allclose(se, fe['sigma'] * np.sqrt(2.0 / 3.0), rtol=1e-10)
 
+    def test_decrease_in_standard_errors(self):
+        # balanced design, S seeds: Var(b_k - b_j) = 2 sigma^2 / S for any k != j
+        rng = np.random.default_rng(3)
+        t = OFFSET[:, None] * EFFECT[None, :] * np.exp(0.05 * rng.standard_normal((3, 5)))
+        t[:, 3] *= 0.75                             # the largest drop is between p_2 and p_3
+        fe = fixed_effects(t)
+        z, k = largest_decrease(fe)
+        self.assertEqual(k, 2)
+        expect = (fe['b'][k] - fe['b'][k + 1]) / (fe['sigma'] * np.sqrt(2.0 / 3.0))
+        self.assertAlmostEqual(z, expect, places=10)
+        zs = [(fe['b'][j] - fe['b'][j + 1]) / (fe['sigma'] * np.sqrt(2.0 / 3.0)) for j in range(4)]
+        self.assertAlmostEqual(z, max(zs), places=10)
+
     def test_largest_decrease(self):
         t = OFFSET[:, None] * EFFECT[None, :]
         rng = np.random.default_rng(2)
