@@ -51,14 +51,6 @@ def run_one(args):
     return dict(mu=mu, wall=wall, rows=rows, dir=d)
 
 
-def fit_exponent(mus, ns):
-    """Least-squares slope of ln n against ln mu."""
-    x, y = np.log(mus), np.log(ns)
-    A = np.vstack([x, np.ones_like(x)]).T
-    slope, _ = np.linalg.lstsq(A, y, rcond=None)[0]
-    return float(slope)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -95,7 +87,8 @@ def main():
             strain_lines.append(f"{r['mu']:g},{q['step']},{q['time']:.6g},{q['exx']:.4f},"
                                 f"{q['eyy']:.4f},{q['broken']},{q['boudins']}")
     ns = [r['rows'][-1]['boudins'] for r in res]
-    slope = fit_exponent(mus, ns) if min(ns) > 0 and len(mus) > 1 else float('nan')
+    slope = (sphdem.pooled_slope(mus, np.array([ns], dtype=float))[0]
+             if min(ns) > 0 and len(mus) > 1 else float('nan'))
     local = [math.log(ns[k + 1] / ns[k]) / math.log(mus[k + 1] / mus[k])
              for k in range(len(mus) - 1) if ns[k] > 0 and ns[k + 1] > 0]
     lines.append(f'# d ln n / d ln mu (least squares over all mu) = {slope:.3f}; local: '

@@ -89,11 +89,6 @@ def panels(frames, path, titles, width):
     sphdem.plot.save(fig, path, dpi=90)
 
 
-def slope(x, y):
-    x, y = np.log(np.asarray(x)), np.log(np.asarray(y))
-    return float(np.polyfit(x, y, 1)[0])
-
-
 def parse():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -149,7 +144,7 @@ def sweep(a, mus, out, seed):
         t_ar = 0.9 * float(np.nanmin(tbt))
     res = [analyse.analyse(r['dir'], t_aspect=t_ar) for r in runs]
     ok_t = np.isfinite(tbt)
-    st = slope(np.array(mus)[ok_t], tbt[ok_t]) if ok_t.sum() > 1 else float('nan')
+    st = sphdem.pooled_slope(mus, tbt[None, :])[0] if ok_t.sum() > 1 else float('nan')
     ar = np.array([r['aspect'] for r in res])
     lines = ['mu,t_first,t_break,p_peak,t_aspect,length,opening,aspect,wall_s']
     for mu, r, run in zip(mus, res, runs):
@@ -228,7 +223,7 @@ def sweep(a, mus, out, seed):
                   f'{r["t_first"] * 1e3:.4g} ms after the pump started, notch pressure before it '
                   f'{p_pre:.4g} Pa, peak {r["p_peak"]:.4g} Pa, confining {g["sigc"]:.4g} Pa, '
                   f'break-through {r["t_break"] * 1e3:.4g} ms')
-    return dict(seed=seed, tbt=tbt, tfirst=tfirst, ar=ar, st=st, t_ar=t_ar, bad=bad)
+    return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad)
 
 
 def ensemble(out, mus, per):
@@ -285,7 +280,7 @@ def ensemble(out, mus, per):
     ax.grid(True, which='both', alpha=0.3)
     fig.tight_layout()
     sphdem.plot.save(fig, os.path.join(out, 'fig15_ensemble.png'), dpi=100)
-    return dict(T=T, fe=fe, beta=beta, se=se, z=z, amean=amean)
+    return dict(fe=fe, beta=beta, se=se, z=z, amean=amean)
 
 
 def main():

@@ -5,8 +5,9 @@ Pure numpy (matplotlib for :mod:`sphdem.plot` only, imported on demand); no LAMM
 Modules: :mod:`~sphdem.dump` (dump frames), :mod:`~sphdem.records` (break log, bond log, fix print
 and fix ave/time files, intact bonds), :mod:`~sphdem.clusters` (fragments, boudins),
 :mod:`~sphdem.strain` (strain and strain rate from walls), :mod:`~sphdem.crack` (crack tip,
-length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.stats` (trends over seeds
-with the packing's offset removed), :mod:`~sphdem.plot` (snapshots, panel rows, line plots).
+length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.stats`
+(trends over seeds with the packing's offset removed), :mod:`~sphdem.plot` (snapshots, panel rows,
+line plots).
 """
 from .clusters import cluster_labels, cluster_sizes, count_clusters
 from .crack import (aspect_ratio, break_through_time, crack_length, crack_opening, crack_tip,
