@@ -62,6 +62,40 @@ class TestFixedEffects(unittest.TestCase):
         self.assertEqual(k, 2)
 
 
+class TestLinearModel(unittest.TestCase):
+    """log=False: an additive model for values that may be zero (an aspect ratio before the crack
+    starts), t[s, k] = a_s + b_k."""
+    SHIFT = np.array([0.0, 2.0, 5.0])            # additive packing offsets
+    DROP = np.array([20.0, 18.0, 12.0, 4.0, 0.0])  # falling with p, zero at the end
+
+    def test_additive_effects_with_zeros(self):
+        t = self.DROP[None, :] + self.SHIFT[:, None]
+        t[1:, 4] = np.nan                           # only packing 0 has p_4, and there t = 0
+        self.assertEqual(t[0, 4], 0.0)
+        fe = fixed_effects(t, log=False)
+        np.testing.assert_allclose(fe['effect'], self.DROP - self.DROP[0], atol=1e-10)
+        np.testing.assert_allclose(fe['offset'], self.DROP[0] + self.SHIFT, atol=1e-10)
+        # the log model drops the zero, and then has no entry at p_4 at all
+        self.assertFalse(np.any(np.isfinite(np.log(np.where(t[:, 4] > 0, t[:, 4], np.nan)))))
+
+    def test_linear_slope_in_log_p(self):
+        t = self.SHIFT[:, None] - 2.5 * np.log(P)[None, :]
+        beta, se = pooled_slope(P, t, log=False)
+        self.assertAlmostEqual(beta, -2.5, places=10)
+        self.assertLess(se, 1e-10)
+
+    def test_largest_rise(self):
+        rng = np.random.default_rng(4)
+        t = self.DROP[None, :] + self.SHIFT[:, None] + 0.3 * rng.standard_normal((3, 5))
+        fe = fixed_effects(t, log=False)
+        z, _ = largest_decrease(fe, sign=-1)
+        self.assertLess(z, 0.0)                     # falling everywhere: no rise at all
+        t[:, 2] += 10.0                             # every packing rises from p_1 to p_2
+        z, k = largest_decrease(fixed_effects(t, log=False), sign=-1)
+        self.assertGreater(z, 10.0)
+        self.assertEqual(k, 1)
+
+
 class TestPooledSlope(unittest.TestCase):
     def test_power_law_with_offsets(self):
         t = OFFSET[:, None] * P[None, :] ** 0.25
