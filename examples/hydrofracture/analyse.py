@@ -6,10 +6,13 @@
 Times count from the start of pumping (tconf in hf_meta.dat). Crack tip (KAU13 Fig. 14): the lowest broken bond within the central half of the block
 (|x - xc| < Wb/4), the deck's own criterion; depth below the notch tip y0 = Hb - dn. Break-through
 (Fig. 15): the first time the tip is within 0.2 Hb of the block's bottom. Aspect ratio at time T
-(Fig. 16): crack length (y0 - y_tip) over the largest opening, the x-separation of the two crack
-walls (mean x-displacement of the rock in the strip (xk, xk + Wb/4) minus that in (xk - Wb/4, xk),
-xk the median x of the breaks so far, per depth bin of 2 dx, from the first dump frame to the
-frame nearest T). Uses the sphdem package.
+(Fig. 16): crack length (y0 - y_tip, zero while no bond below the notch tip has broken) over the
+largest opening, the x-separation of the two crack walls (mean x-displacement of the rock in the
+strip (xk, xk + Wb/4) minus that in (xk - Wb/4, xk), xk the median x of the breaks so far, per
+depth bin of 2 dx, between the tip and the notch, or in the bin under the notch while there is no
+crack). The displacement is taken from the dump frame at the start of pumping to the frame
+nearest T: from the first frame (step 0) it would include the block's lateral compression by the
+confinement stage, about -0.02 mm, as large as the openings themselves. Uses the sphdem package.
 """
 import argparse
 import os
@@ -25,9 +28,14 @@ import sphdem  # noqa: E402
 ROCK_TYPE = 2
 
 
+def _meta(rundir):
+    with open(os.path.join(rundir, 'hf_meta.dat')) as fh:
+        return fh.read()
+
+
 def geometry(rundir):
     """Block width/height, notch depth, spacing from hf_meta.dat."""
-    meta = open(os.path.join(rundir, 'hf_meta.dat')).read()
+    meta = _meta(rundir)
     m = re.search(r'block (\S+) x (\S+) m .* notch (\S+) x (\S+) m', meta)
     Wb, Hb, wn, dn = (float(v) for v in m.groups())
     dx = float(re.search(r'spacing ([^,\s]+)', meta).group(1))
@@ -58,19 +66,42 @@ def analyse(rundir, t_aspect=None):
     return out
 
 
+def frame_times(rundir):
+    """Times of the dump frames, from the start of pumping (s), without reading the atoms."""
+    g = geometry(rundir)
+    meta = _meta(rundir)
+    dt = float(re.search(r'dt (\S+),', meta).group(1))
+    steps, grab = [], False
+    with open(os.path.join(rundir, 'dump.hydrofracture')) as fh:
+        for line in fh:
+            if grab:
+                steps.append(int(line))
+            grab = line.startswith('ITEM: TIMESTEP')
+    return np.array(steps) * dt - g['tconf']
+
+
 def aspect_at(rundir, g, breaks, filt, t):
     """Crack length, largest opening and aspect ratio at the dump frame nearest time t."""
     frames = sphdem.read_dump(os.path.join(rundir, 'dump.hydrofracture'))
-    meta = open(os.path.join(rundir, 'hf_meta.dat')).read()
+    meta = _meta(rundir)
     dt = float(re.search(r'dt (\S+),', meta).group(1))
     steps = np.array([f.timestep for f in frames])
+    # the reference: the frame at the start of pumping, after the confinement stage
+    k0 = int(np.argmin(np.abs(steps * dt - g['tconf'])))
+    if abs(steps[k0] * dt - g['tconf']) > 2.0 * dt:         # (steps are rounded)
+        raise ValueError(f'{rundir}: no dump frame at the start of pumping, t = {g["tconf"]:g} s '
+                         f'(tconf must be a multiple of dtdump)')
     k = int(np.argmin(np.abs(steps * dt - t)))
-    ref, cur = frames[0], frames[k]
+    if k < k0:
+        raise ValueError(f'{rundir}: aspect ratio asked at t = {t - g["tconf"]:g} s, before pumping')
+    ref, cur = frames[k0], frames[k]
     tk = steps[k] * dt
+    # breaks above the notch tip only (the notch's rims) are no crack below it
     length = g['y0'] - sphdem.crack_tip(breaks, t=tk, **filt)
-    if not np.isfinite(length):
-        length = 0.0
-    ybins = np.arange(0.0, g['y0'] + 1e-12, 2.0 * g['dx'])
+    length = max(length, 0.0) if np.isfinite(length) else 0.0
+    # depth bins of 2 dx down from the notch tip (the last one ends at y0)
+    nb = int(np.floor(g['y0'] / (2.0 * g['dx']) + 1e-9))
+    ybins = g['y0'] - 2.0 * g['dx'] * np.arange(nb, -1, -1)
     # the crack's axis: the median x of the breaks so far (it starts at a notch corner)
     sel = breaks['time'] <= tk
     xcr = float(np.median(breaks['x'][sel])) if sel.any() else g['xc']
@@ -78,8 +109,9 @@ def aspect_at(rundir, g, breaks, filt, t):
                               mask=np.asarray(ref['type']) == ROCK_TYPE)
     # the opening along the crack: the bins between the tip and the notch
     along = (op.y >= g['y0'] - length) & (op.y <= g['y0'])
-    wmax = float(np.nanmax(op.opening[along])) if along.any() and length > 0 else 0.0
-    # no crack yet: length 0, aspect ratio 0
+    along[-1] = True                            # the bin under the notch: the crack's mouth
+    wmax = float(np.nanmax(op.opening[along]))
+    # no crack yet: length 0, aspect ratio 0; a crack that has not opened: NaN
     ar = length / wmax if wmax > 0 else (0.0 if length == 0 else float('nan'))
     return dict(t_aspect=tk, length=length, opening=wmax, aspect=ar, frames=frames, frame=k)
 
