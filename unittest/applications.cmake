@@ -15,11 +15,21 @@ set_tests_properties(deck.boudinage.reduced PROPERTIES LABELS "deck;coupled;boud
 # starts its crack at the notch after the pump started, the notch pressure exceeds the confining
 # stress and the crack breaks through (--check-physics); with the packing's offset removed, the
 # pooled d ln t_break / d ln mu lies in [0, 0.25] and exceeds 2 standard errors, and no decrease
-# between neighbouring mu exceeds 2 standard errors (--check-trend). The aspect-ratio criterion
-# is not asserted: the model does not show it (examples/hydrofracture/README.md)
+# between neighbouring mu exceeds 2 standard errors; the crack aspect ratio at a common time
+# does not rise with mu: neither the pooled d AR / d ln mu nor any step between neighbouring mu
+# exceeds 2 standard errors (--check-trend). The full sweep also shows a significant fall
+# (examples/hydrofracture/README.md)
 add_test(NAME deck.hydrofracture.reduced
   COMMAND ${SPHDEM_PYTHON} ${_ex}/hydrofracture/sweep.py --mus ci --seeds 2013,1,2 --jobs 2
           --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/hydrofracture_reduced
           --check-physics --check-trend)
 set_tests_properties(deck.hydrofracture.reduced PROPERTIES LABELS "deck;coupled;hydrofracture"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
+
+# the hydrofracture analysis on a synthetic run (no LAMMPS): crack length, opening and aspect
+# ratio of a known straight crack, measured from the pump start (not from step 0, which would
+# count the confinement stage's lateral compression as crack closure)
+add_test(NAME deck.hydrofracture.analyse
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/hydrofracture/test_analyse.py)
+set_tests_properties(deck.hydrofracture.analyse PROPERTIES LABELS "python;hydrofracture"
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg" TIMEOUT 120)

@@ -22,16 +22,22 @@ and, with several seeds, in DIR:
   ensemble.csv       per mu the effect t(mu)/t(mu_0) for the same packing (the two-way fit
                      ln t = a_seed + b_mu of sphdem.stats), its standard error, every seed's time;
                      the pooled d ln t / d ln mu with its standard error; the largest decrease
-                     between neighbouring mu in standard errors
+                     between neighbouring mu in standard errors; the same for the aspect ratio
+                     with the additive fit AR = a_seed + c_mu (AR is 0 before a crack starts)
   fig15_ensemble.png        the effect against mu, each seed divided by its offset, KGD mu^(1/4)
-Times count from the start of pumping. t_ar is halfway between the latest first break and the
-earliest break-through of the seed's sweep: every crack has started and is still growing.
+  fig16_ensemble.png        the aspect ratio against mu, each seed less its offset, and the effect
+Times count from the start of pumping. t_ar is the last dump frame before the earliest
+break-through of the seed's sweep: no crack has broken through yet, and a crack that has not
+started has length and aspect ratio 0 (KAU13's Fig. 16 starts at 0). The sweep dumps every
+0.025 ms (deck default 0.1 ms; --var dtdump overrides it).
 --mus paper is KAU13's 12 viscosities (1-2-5 series, 1e-3 ... 5 Pa s); ci is 1e-3, 0.1, 5.
 --check asserts the pass criteria of issue 6 literally: the break-through time (with several
 seeds: its effect) does not decrease with mu, and the aspect ratio does not increase with mu.
 --check-trend (several seeds) asserts their statistical form: the pooled exponent lies in
 [0, 0.25] and exceeds 2 standard errors, and no decrease between neighbouring mu exceeds 2
-standard errors. --check-physics asserts that every run starts its crack at the notch after the
+standard errors; the aspect ratio (additive fit, packing offsets removed) does not rise: the
+pooled d AR / d ln mu is not above 0 by 2 standard errors, and no rise between neighbouring mu
+exceeds 2 standard errors (whether it falls significantly is printed). --check-physics asserts that every run starts its crack at the notch after the
 pump started, exceeds the confining stress and breaks through, without an ERROR.
 """
 import argparse
@@ -51,6 +57,9 @@ import sphdem  # noqa: E402
 
 MUS = {'paper': [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0],
        'ci': [1e-3, 0.1, 5.0]}
+# dump interval of the sweep's runs (s): fine enough that the common time of Fig. 16 falls on a
+# frame close before the earliest break-through (0.48-0.72 ms after the pump start)
+DTDUMP = 2.5e-5
 
 
 def run_one(args):
@@ -104,13 +113,14 @@ def parse():
     ap.add_argument('--snap-mu', type=float, default=None)
     ap.add_argument('--check', action='store_true',
                     help='assert the trends of issue 6 literally: t_break (with several seeds: '
-                         'its effect, packing offsets removed) non-decreasing and the (seed-mean) '
-                         'aspect ratio non-increasing in mu')
+                         'its effect, packing offsets removed) non-decreasing and the aspect '
+                         'ratio (with several seeds: its effect) non-increasing in mu')
     ap.add_argument('--check-trend', action='store_true',
                     help='with several seeds: assert that the pooled d ln t_break / d ln mu '
                          '(packing offsets removed) lies in [0, 0.25] and exceeds 2 standard '
-                         'errors, and that no decrease between neighbouring mu exceeds 2 '
-                         'standard errors')
+                         'errors, that no decrease between neighbouring mu exceeds 2 '
+                         'standard errors, and that the aspect ratio does not rise by more than 2 '
+                         'standard errors (pooled d AR / d ln mu, or between neighbouring mu)')
     ap.add_argument('--check-physics', action='store_true',
                     help='assert what every run must show: the crack starts at the notch tip, '
                          'the notch pressure exceeds the confining stress before the first '
@@ -127,6 +137,8 @@ def sweep(a, mus, out, seed):
     """One packing (seed): run every mu, analyse, write DIR/hydrofracture.csv and the figures."""
     os.makedirs(out, exist_ok=True)
     extra = [w for nv in a.var for w in ('-var', *nv)] + ['-var', 'seed', str(seed)]
+    if 'dtdump' not in [nv[0] for nv in a.var]:
+        extra += ['-var', 'dtdump', str(DTDUMP)]
     jobs = [(os.path.abspath(a.lmp), os.path.abspath(out), mu, a.res, a.np, not a.analyse_only,
              os.path.abspath(a.matfile), extra) for mu in mus]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
@@ -137,11 +149,11 @@ def sweep(a, mus, out, seed):
         print(f'seed {seed}: runs that stopped with an ERROR (see their log.lammps): mu {failed}')
     first = [analyse.analyse(r['dir']) for r in runs]
     tbt = np.array([f['t_break'] for f in first])
-    tfirst = np.array([f['t_first'] for f in first])
-    # the common time of Fig. 16: every crack has started and none has broken through
-    t_ar = 0.5 * (float(np.nanmax(tfirst)) + float(np.nanmin(tbt)))
-    if not t_ar < np.nanmin(tbt):
-        t_ar = 0.9 * float(np.nanmin(tbt))
+    # the common time of Fig. 16: the last frame before the earliest break-through
+    kmin = int(np.nanargmin(tbt)) if np.isfinite(tbt).any() else 0
+    ft = analyse.frame_times(runs[kmin]['dir'])
+    ft = ft[(ft > 0.0) & (ft < tbt[kmin])] if np.isfinite(tbt[kmin]) else ft[ft > 0.0]
+    t_ar = float(ft[-1])
     res = [analyse.analyse(r['dir'], t_aspect=t_ar) for r in runs]
     ok_t = np.isfinite(tbt)
     st = sphdem.pooled_slope(mus, tbt[None, :])[0] if ok_t.sum() > 1 else float('nan')
@@ -223,7 +235,7 @@ def sweep(a, mus, out, seed):
                   f'{r["t_first"] * 1e3:.4g} ms after the pump started, notch pressure before it '
                   f'{p_pre:.4g} Pa, peak {r["p_peak"]:.4g} Pa, confining {g["sigc"]:.4g} Pa, '
                   f'break-through {r["t_break"] * 1e3:.4g} ms')
-    return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad)
+    return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad, t_ar=t_ar)
 
 
 def ensemble(out, mus, per):
@@ -239,14 +251,20 @@ def ensemble(out, mus, per):
     z, kz = sphdem.largest_decrease(fe)
     se_b = np.sqrt(np.diag(fe['cov']))
     n = np.sum(np.isfinite(T), axis=0)
-    with np.errstate(invalid='ignore'):
-        amean = np.array([np.nanmean(c) if np.isfinite(c).any() else np.nan for c in A.T])
+    # the aspect ratio is 0 for a crack that has not started: the additive fit, not the logarithm
+    fa = sphdem.fixed_effects(A, log=False)
+    beta_a, se_a = sphdem.pooled_slope(mus, A, log=False)
+    za, kza = sphdem.largest_decrease(fa, sign=-1)
+    se_fa = np.sqrt(np.diag(fa['cov']))
+    na = np.sum(np.isfinite(A), axis=0)
     lines = ['mu,n,effect,effect_se,' + ','.join(f't_break_seed{s}' for s in seeds)
-             + ',aspect_mean']
+             + ',n_aspect,aspect_effect,aspect_effect_se,'
+             + ','.join(f'aspect_seed{s}' for s in seeds)]
     for k, mu in enumerate(mus):
         lines.append(f'{mu:g},{n[k]},{fe["effect"][k]:.4f},{fe["effect"][k] * se_b[k]:.4f},'
                      + ','.join(f'{T[i, k]:.6g}' for i in range(len(seeds)))
-                     + f',{amean[k]:.4g}')
+                     + f',{na[k]},{fa["effect"][k]:.3f},{se_fa[k]:.3f},'
+                     + ','.join(f'{A[i, k]:.4g}' for i in range(len(seeds))))
     sub = ''
     if len(mus) >= 6:
         h = len(mus) // 2
@@ -263,6 +281,14 @@ def ensemble(out, mus, per):
                  + ', '.join(f'{p["seed"]}: {p["st"]:.4f}' for p in per))
     lines.append(f'# largest decrease between neighbouring mu: {z:.2f} standard errors (mu '
                  f'{mus[kz]:g} to {mus[kz + 1]:g})')
+    lines.append(f'# aspect ratio at each packing\'s t_ar ('
+                 + ', '.join(f'{p["seed"]}: {p["t_ar"] * 1e3:.3f} ms' for p in per)
+                 + f'): aspect_effect = AR(mu) - AR(mu {mus[0]:g}) for the same packing (fit AR = '
+                 f'a_seed + c_mu over {int(na.sum())} runs, 0 where no crack has started, a '
+                 f'crack without measurable opening left out; residual sd {fa["sigma"]:.3f}); '
+                 f'pooled d AR / d ln mu = {beta_a:.3f} +- {se_a:.3f}; largest rise between '
+                 f'neighbouring mu: {za:.2f} standard errors (mu {mus[kza]:g} to '
+                 f'{mus[kza + 1]:g})')
     with open(os.path.join(out, 'ensemble.csv'), 'w') as fh:
         fh.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
@@ -280,7 +306,21 @@ def ensemble(out, mus, per):
     ax.grid(True, which='both', alpha=0.3)
     fig.tight_layout()
     sphdem.plot.save(fig, os.path.join(out, 'fig15_ensemble.png'), dpi=100)
-    return dict(fe=fe, beta=beta, se=se, z=z, amean=amean)
+    fig, ax = sphdem.plot.new_figure(5.0, 3.5)
+    base = float(np.mean(fa['offset']))
+    for p, o in zip(per, fa['offset']):
+        ax.plot(mus, p['ar'] - o + base, '.', ms=4, alpha=0.7,
+                label=f'seed {p["seed"]} at {p["t_ar"] * 1e3:.3f} ms, offset removed')
+    ax.errorbar(mus, base + fa['effect'], yerr=se_fa, fmt='ko-', ms=3, capsize=2,
+                label=f'effect of mu (d AR / d ln mu {beta_a:.2f} ± {se_a:.2f})')
+    ax.set_xscale('log')
+    ax.set_xlabel('viscosity mu (Pa s)')
+    ax.set_ylabel('crack aspect ratio (length / opening)')
+    ax.legend(fontsize=7)
+    ax.grid(True, which='both', alpha=0.3)
+    fig.tight_layout()
+    sphdem.plot.save(fig, os.path.join(out, 'fig16_ensemble.png'), dpi=100)
+    return dict(fe=fe, beta=beta, se=se, z=z, fa=fa, beta_a=beta_a, se_a=se_a, za=za)
 
 
 def main():
@@ -291,7 +331,7 @@ def main():
            for s in seeds]
     e = ensemble(a.out, mus, per) if len(seeds) > 1 else None
     if e is not None:
-        tbt, ar, st = e['fe']['effect'], e['amean'], e['beta']
+        tbt, ar, st = e['fe']['effect'], e['fa']['effect'], e['beta']
     else:
         tbt, ar, st = per[0]['tbt'], per[0]['ar'], per[0]['st']
     bad = [b for p in per for b in p['bad']]
@@ -323,7 +363,18 @@ def main():
               f'{"in [0, 0.25] and above 2 standard errors" if okb else "NOT in [0, 0.25] above 2 standard errors"}; '
               f'largest decrease between neighbouring mu {e["z"]:.2f} standard errors: '
               f'{"below 2" if okz else "NOT below 2"}')
-        if not (okb and okz):
+        # "does not increase": no rise by more than 2 standard errors, overall or between
+        # neighbours; whether the fall itself is significant is reported, not asserted (the
+        # reduced sweep's 9 runs are too few to show it, the full sweep's 36 show it)
+        oka = e['beta_a'] < 2.0 * e['se_a']
+        okr = e['za'] < 2.0
+        falls = e['beta_a'] < -2.0 * e['se_a']
+        print(f'check-trend: pooled d AR / d ln mu = {e["beta_a"]:.3f} +- {e["se_a"]:.3f}: '
+              f'{"not above 0 by 2 standard errors" if oka else "NOT below 2 standard errors above 0"} '
+              f'({"a fall by more than 2 standard errors" if falls else "no significant fall"}); '
+              f'largest rise between neighbouring mu {e["za"]:.2f} standard errors: '
+              f'{"below 2" if okr else "NOT below 2"}')
+        if not (okb and okz and oka and okr):
             fails.append('check-trend')
     if fails:
         sys.exit(1)
