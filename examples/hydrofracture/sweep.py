@@ -37,8 +37,9 @@ seeds: its effect) does not decrease with mu, and the aspect ratio does not incr
 [0, 0.25] and exceeds 2 standard errors, and no decrease between neighbouring mu exceeds 2
 standard errors; the aspect ratio (additive fit, packing offsets removed) does not rise: the
 pooled d AR / d ln mu is not above 0 by 2 standard errors, and no rise between neighbouring mu
-exceeds 2 standard errors (whether it falls significantly is printed). --check-physics asserts that every run starts its crack at the notch after the
-pump started, exceeds the confining stress and breaks through, without an ERROR.
+exceeds 2 standard errors (whether it falls significantly is printed). --check-physics asserts
+that every run starts its crack at the notch after the pump started, exceeds the confining
+stress and breaks through, without an ERROR.
 """
 import argparse
 import concurrent.futures as cf
