@@ -86,11 +86,14 @@ def aspect_at(rundir, g, breaks, filt, t):
     meta = _meta(rundir)
     dt = float(re.search(r'dt (\S+),', meta).group(1))
     steps = np.array([f.timestep for f in frames])
-    # the reference: the frame at the start of pumping, after the confinement stage
+    # the reference: the frame nearest the start of pumping, after the confinement stage. Within
+    # 0.1 tconf of it the confinement has settled (its drag relaxes in tconf/4) and the piston's
+    # ramp has barely begun; frames fall on the pump start only where dtdump divides tconf
     k0 = int(np.argmin(np.abs(steps * dt - g['tconf'])))
-    if abs(steps[k0] * dt - g['tconf']) > 2.0 * dt:         # (steps are rounded)
-        raise ValueError(f'{rundir}: no dump frame at the start of pumping, t = {g["tconf"]:g} s '
-                         f'(tconf must be a multiple of dtdump)')
+    if abs(steps[k0] * dt - g['tconf']) > 0.1 * g['tconf']:
+        raise ValueError(f'{rundir}: no dump frame within 0.1 tconf of the start of pumping, '
+                         f't = {g["tconf"]:g} s (choose dtdump <= 0.1 tconf, or one that divides '
+                         f'tconf)')
     k = int(np.argmin(np.abs(steps * dt - t)))
     if k < k0:
         raise ValueError(f'{rundir}: aspect ratio asked at t = {t - g["tconf"]:g} s, before pumping')

@@ -83,6 +83,17 @@ class TestAspect(unittest.TestCase):
             self.assertEqual(r['length'], 0.0)
             self.assertEqual(r['aspect'], 0.0)
 
+    def test_no_frame_near_the_pump_start_is_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            make_run(d, [])
+            txt = open(os.path.join(d, 'dump.hydrofracture')).read()
+            # move the pump-start frame 0.15 tconf later
+            txt = txt.replace(f'TIMESTEP\n{round(TCONF / DT)}\n',
+                              f'TIMESTEP\n{round(1.15 * TCONF / DT)}\n')
+            synth.write(os.path.join(d, 'dump.hydrofracture'), txt)
+            with self.assertRaises(ValueError):
+                analyse.analyse(d, t_aspect=4e-4)
+
     def test_before_pumping_is_refused(self):
         with tempfile.TemporaryDirectory() as d:
             make_run(d, [])
