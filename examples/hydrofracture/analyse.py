@@ -28,14 +28,11 @@ import sphdem  # noqa: E402
 ROCK_TYPE = 2
 
 
-def _meta(rundir):
-    with open(os.path.join(rundir, 'hf_meta.dat')) as fh:
-        return fh.read()
-
-
 def geometry(rundir):
-    """Block width/height, notch depth, spacing from hf_meta.dat."""
-    meta = _meta(rundir)
+    """Block width/height, notch size, spacing, confining stress, pump start and time step from
+    hf_meta.dat."""
+    with open(os.path.join(rundir, 'hf_meta.dat')) as fh:
+        meta = fh.read()
     m = re.search(r'block (\S+) x (\S+) m .* notch (\S+) x (\S+) m', meta)
     Wb, Hb, wn, dn = (float(v) for v in m.groups())
     dx = float(re.search(r'spacing ([^,\s]+)', meta).group(1))
@@ -43,8 +40,9 @@ def geometry(rundir):
     sigc = float(m.group(1)) if m else float('nan')
     m = re.search(r'pump from ([^,\s]+) s', meta)
     tconf = float(m.group(1)) if m else 0.0
+    dt = float(re.search(r'dt (\S+),', meta).group(1))
     return dict(Wb=Wb, Hb=Hb, wn=wn, dn=dn, dx=dx, xc=0.5 * Wb, y0=Hb - dn, sigc=sigc,
-                tconf=tconf)
+                tconf=tconf, dt=dt)
 
 
 def analyse(rundir, t_aspect=None):
@@ -69,22 +67,19 @@ def analyse(rundir, t_aspect=None):
 def frame_times(rundir):
     """Times of the dump frames, from the start of pumping (s), without reading the atoms."""
     g = geometry(rundir)
-    meta = _meta(rundir)
-    dt = float(re.search(r'dt (\S+),', meta).group(1))
     steps, grab = [], False
     with open(os.path.join(rundir, 'dump.hydrofracture')) as fh:
         for line in fh:
             if grab:
                 steps.append(int(line))
             grab = line.startswith('ITEM: TIMESTEP')
-    return np.array(steps) * dt - g['tconf']
+    return np.array(steps) * g['dt'] - g['tconf']
 
 
 def aspect_at(rundir, g, breaks, filt, t):
     """Crack length, largest opening and aspect ratio at the dump frame nearest time t."""
     frames = sphdem.read_dump(os.path.join(rundir, 'dump.hydrofracture'))
-    meta = _meta(rundir)
-    dt = float(re.search(r'dt (\S+),', meta).group(1))
+    dt = g['dt']
     steps = np.array([f.timestep for f in frames])
     # the reference: the frame nearest the start of pumping, after the confinement stage. Within
     # 0.1 tconf of it the confinement has settled (its drag relaxes in tconf/4) and the piston's

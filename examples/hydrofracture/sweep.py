@@ -239,11 +239,23 @@ def sweep(a, mus, out, seed):
     return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad, t_ar=t_ar)
 
 
+def _finish(fig, ax, ylabel, path):
+    """The ensemble figures' common axes: log mu, legend, grid; saved at 100 dpi."""
+    ax.set_xscale('log')
+    ax.set_xlabel('viscosity mu (Pa s)')
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    ax.grid(True, which='both', alpha=0.3)
+    fig.tight_layout()
+    sphdem.plot.save(fig, path, dpi=100)
+
+
 def ensemble(out, mus, per):
     """Statistics over the seeds (sphdem.stats): the packing's offset removed by the two-way fit
     ln t = a_seed + b_mu, the effect exp(b) = t(mu)/t(mu_0) for the same packing, the pooled slope
-    d ln t / d ln mu and the largest decrease between neighbouring mu in standard errors. Writes
-    DIR/ensemble.csv and DIR/fig15_ensemble.png."""
+    d ln t / d ln mu and the largest decrease between neighbouring mu in standard errors; for the
+    aspect ratio the additive fit AR = a_seed + c_mu, its pooled d AR / d ln mu and largest rise.
+    Writes DIR/ensemble.csv, DIR/fig15_ensemble.png and DIR/fig16_ensemble.png."""
     T = np.array([p['tbt'] for p in per])                   # seeds x mus
     A = np.array([p['ar'] for p in per])
     seeds = [p['seed'] for p in per]
@@ -300,13 +312,8 @@ def ensemble(out, mus, per):
                 label=f'effect of mu (pooled slope {beta:.3f} ± {se:.3f})')
     mref = np.array([mus[0], mus[-1]])
     ax.plot(mref, fe['effect'][-1] * (mref / mus[-1]) ** 0.25, 'b--', label='KGD mu^1/4')
-    ax.set_xscale('log')
-    ax.set_xlabel('viscosity mu (Pa s)')
-    ax.set_ylabel(f't_break / t_break(mu = {mus[0]:g}), same packing')
-    ax.legend(fontsize=7)
-    ax.grid(True, which='both', alpha=0.3)
-    fig.tight_layout()
-    sphdem.plot.save(fig, os.path.join(out, 'fig15_ensemble.png'), dpi=100)
+    _finish(fig, ax, f't_break / t_break(mu = {mus[0]:g}), same packing',
+            os.path.join(out, 'fig15_ensemble.png'))
     fig, ax = sphdem.plot.new_figure(5.0, 3.5)
     base = float(np.mean(fa['offset']))
     for p, o in zip(per, fa['offset']):
@@ -314,13 +321,8 @@ def ensemble(out, mus, per):
                 label=f'seed {p["seed"]} at {p["t_ar"] * 1e3:.3f} ms, offset removed')
     ax.errorbar(mus, base + fa['effect'], yerr=se_fa, fmt='ko-', ms=3, capsize=2,
                 label=f'effect of mu (d AR / d ln mu {beta_a:.2f} ± {se_a:.2f})')
-    ax.set_xscale('log')
-    ax.set_xlabel('viscosity mu (Pa s)')
-    ax.set_ylabel('crack aspect ratio (length / opening)')
-    ax.legend(fontsize=7)
-    ax.grid(True, which='both', alpha=0.3)
-    fig.tight_layout()
-    sphdem.plot.save(fig, os.path.join(out, 'fig16_ensemble.png'), dpi=100)
+    _finish(fig, ax, 'crack aspect ratio (length / opening)',
+            os.path.join(out, 'fig16_ensemble.png'))
     return dict(fe=fe, beta=beta, se=se, z=z, fa=fa, beta_a=beta_a, se_a=se_a, za=za)
 
 

@@ -42,8 +42,14 @@ def _fit(A, y):
     return coef, cov, np.sqrt(s2), dof
 
 
-def _usable(t, log):
-    return np.isfinite(t) & (t > 0) if log else np.isfinite(t)
+def _values(t, log):
+    """The fitted values: ln t over the finite, positive entries (log) or t over the finite ones;
+    NaN where an entry is left out."""
+    t = np.asarray(t, dtype=float)
+    if not log:
+        return t
+    with np.errstate(divide='ignore', invalid='ignore'):
+        return np.where(np.isfinite(t) & (t > 0), np.log(t), np.nan)
 
 
 def fixed_effects(t, log=True):
@@ -52,20 +58,18 @@ def fixed_effects(t, log=True):
     b, cov (K x K covariance of b, zero row/column for b_0), sigma (residual standard deviation
     of ln t), dof, offset = exp(a_s). With log=False the fit is t[s, k] = a_s + b_k over the
     finite entries, effect = b and offset = a_s."""
-    t = np.asarray(t, dtype=float)
-    S, K = t.shape
-    ok = _usable(t, log)
-    f = np.log if log else (lambda v: v)
+    v = _values(t, log)
+    S, K = v.shape
     rows, y = [], []
     for s in range(S):
         for k in range(K):
-            if ok[s, k]:
+            if np.isfinite(v[s, k]):
                 r = np.zeros(S + K - 1)
                 r[s] = 1.0
                 if k > 0:
                     r[S + k - 1] = 1.0
                 rows.append(r)
-                y.append(f(t[s, k]))
+                y.append(v[s, k])
     coef, cov, sigma, dof = _fit(np.array(rows), np.array(y))
     b = np.r_[0.0, coef[S:]]
     cb = np.zeros((K, K))
@@ -79,19 +83,18 @@ def pooled_slope(p, t, lo=0, hi=None, log=True):
     p[lo:hi] (finite, positive entries only). With log=False: t[s, k] = a_s + beta ln p_k over
     the finite entries. Returns (beta, standard error)."""
     p = np.asarray(p, dtype=float)
-    t = np.asarray(t, dtype=float)
+    v = _values(t, log)
     hi = len(p) if hi is None else hi
-    S = t.shape[0]
-    ok = _usable(t, log)
+    S = v.shape[0]
     rows, y = [], []
     for s in range(S):
         for k in range(lo, hi):
-            if ok[s, k]:
+            if np.isfinite(v[s, k]):
                 r = np.zeros(S + 1)
                 r[s] = 1.0
                 r[S] = np.log(p[k])
                 rows.append(r)
-                y.append(np.log(t[s, k]) if log else t[s, k])
+                y.append(v[s, k])
     coef, cov, _, _ = _fit(np.array(rows), np.array(y))
     return float(coef[S]), float(np.sqrt(cov[S, S]))
 
