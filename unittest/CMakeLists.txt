@@ -139,3 +139,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/guard.cmake)
 
 # --- issue 7: the benchmark suites in their quick (smoke) modes --------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/benchmarks.cmake)
+
+# --- issue 17: the same initial state on 1, 2, 4 and 8 ranks ----------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/reproducibility.cmake)

@@ -134,3 +134,12 @@ sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.colu
 sphdem_deck_test(NAME packing DIR examples/packing INPUT in.packing NPS 1
   CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing_stats.dat
   LABELS dem)
+
+# the packings the application decks read as data (issue 17): jammed (z >= 4 among the interior
+# non-rattlers), relaxed (net force rms < 5% of the mean contact force), at rest; and the check
+# itself on synthetic packings with known verdicts
+file(GLOB _packings ${_ex}/packing/data/*.data.gz)
+add_test(NAME deck.packing.data COMMAND ${SPHDEM_PYTHON} ${_ex}/packing/check_data.py ${_packings})
+set_tests_properties(deck.packing.data PROPERTIES LABELS "deck;dem;reproducibility")
+add_test(NAME deck.packing.check_data COMMAND ${SPHDEM_PYTHON} ${_ex}/packing/test_check_data.py)
+set_tests_properties(deck.packing.check_data PROPERTIES LABELS "python;dem")

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Boudinage sweep over the matrix viscosity (KAU13 sec. 4, Fig. 8-10), with boudin counts.
 
-    sweep.py [--mus 0.5,1,2,5,10] [--nl 5] [--aspect 8] [--strain 0.43] [--jobs 2] [--np 1]
-             [--lmp build/lmp] [--out DIR] [--check] [--analyse-only]
+    sweep.py [--mus 0.5,1,2,5,10] [--nl 5] [--aspect 8] [--strain 0.43] [--seed 2013]
+             [--jobs 2] [--np 1] [--lmp build/lmp] [--out DIR] [--check] [--analyse-only]
 
-Runs in.boudinage for every mu (in parallel, one process each, or each on --np MPI ranks),
-counts the boudins of every dump frame (analyse.py) and writes to DIR:
+Runs in.boudinage for every mu (in parallel, one process each, or each on --np MPI ranks) on the
+packing of the seed (read as data: the committed file of ../packing/data, or one made once on
+one rank into DIR/packings), counts the boudins of every dump frame (analyse.py) and writes to DIR:
   boudins.csv        mu, final eps_xx, eps_yy, broken bonds, boudin count, wall time
   boudins_vs_strain.csv / .png   the count against eps_yy for every mu
   boudins_vs_mu.png  the final count against mu (log-log) with the fitted exponent and the
@@ -29,17 +30,19 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
+sys.path.insert(0, os.path.join(HERE, '..', 'packing'))
 import analyse  # noqa: E402
+import packings  # noqa: E402
 import sphdem  # noqa: E402
 
 
 def run_one(args):
-    lmp, out, mu, nl, aspect, strain, nprocs, min_size, rerun = args
+    lmp, out, mu, nl, aspect, strain, seed, pkfile, nprocs, min_size, rerun = args
     d = os.path.join(out, f'mu{mu:g}')
     os.makedirs(d, exist_ok=True)
     cmd = [lmp, '-in', os.path.join(HERE, 'in.boudinage'), '-var', 'mu', str(mu), '-var', 'nl',
-           str(nl), '-var', 'aspect', str(aspect), '-var', 'strain', str(strain), '-var',
-           'srcdir', HERE,
+           str(nl), '-var', 'aspect', f'{aspect:g}', '-var', 'strain', str(strain), '-var',
+           'seed', str(seed), '-var', 'pkfile', pkfile, '-var', 'srcdir', HERE,
            '-log', 'log.lammps', '-screen', 'none']
     if nprocs > 1:
         cmd = ['mpirun', '-np', str(nprocs), '-x', 'LAMMPS_PLUGIN_PATH', '-x', 'LD_LIBRARY_PATH'] + cmd
@@ -58,6 +61,7 @@ def main():
     ap.add_argument('--nl', type=int, default=5)
     ap.add_argument('--aspect', type=float, default=8)
     ap.add_argument('--strain', type=float, default=0.43)
+    ap.add_argument('--seed', type=int, default=2013, help='packing seed (default 2013)')
     ap.add_argument('--min-size', type=int, default=0,
                     help='smallest cluster counted as a boudin (default: max(5, nl))')
     ap.add_argument('--jobs', type=int, default=2)
@@ -71,8 +75,17 @@ def main():
     mus = [float(m) for m in a.mus.split(',')]
     min_size = a.min_size or max(5, a.nl)
     os.makedirs(a.out, exist_ok=True)
-    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), mu, a.nl, a.aspect, a.strain, a.np,
-             min_size, not a.analyse_only) for mu in mus]
+    # the packing, as data: the committed file, or one made once on one rank (packings.py)
+    pkfile = ''
+    if not a.analyse_only:
+        pkfile = packings.ensure(
+            os.path.abspath(a.lmp), os.path.join(HERE, 'in.boudinage'),
+            ['-var', 'srcdir', HERE, '-var', 'nl', str(a.nl), '-var', 'aspect', f'{a.aspect:g}',
+             '-var', 'seed', str(a.seed)],
+            packings.name('boudinage', nl=a.nl, aspect=a.aspect, hm=1.5, seed=a.seed),
+            os.path.join(os.path.abspath(a.out), 'packings'))
+    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), mu, a.nl, a.aspect, a.strain, a.seed,
+             pkfile, a.np, min_size, not a.analyse_only) for mu in mus]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         res = list(ex.map(run_one, jobs))
 

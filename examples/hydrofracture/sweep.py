@@ -53,7 +53,9 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
+sys.path.insert(0, os.path.join(HERE, '..', 'packing'))
 import analyse  # noqa: E402
+import packings  # noqa: E402
 import sphdem  # noqa: E402
 
 MUS = {'paper': [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0],
@@ -68,7 +70,7 @@ def run_one(args):
     d = os.path.join(out, f'mu{mu:g}')
     os.makedirs(d, exist_ok=True)
     cmd = [lmp, '-in', os.path.join(HERE, 'in.hydrofracture'), '-var', 'mu', str(mu), '-var',
-           'res', str(res), '-var', 'srcdir', HERE, '-var', 'matfile', matfile, *extra,
+           'res', f'{res:g}', '-var', 'srcdir', HERE, '-var', 'matfile', matfile, *extra,
            '-log', 'log.lammps', '-screen', 'none']
     if nprocs > 1:
         cmd = ['mpirun', '-np', str(nprocs), '-x', 'LAMMPS_PLUGIN_PATH', '-x', 'LD_LIBRARY_PATH'] + cmd
@@ -138,6 +140,14 @@ def sweep(a, mus, out, seed):
     """One packing (seed): run every mu, analyse, write DIR/hydrofracture.csv and the figures."""
     os.makedirs(out, exist_ok=True)
     extra = [w for nv in a.var for w in ('-var', *nv)] + ['-var', 'seed', str(seed)]
+    # the packing, as data: the committed file, or one made once on one rank (packings.py)
+    if not a.analyse_only and 'pkfile' not in [nv[0] for nv in a.var]:
+        geometry = ['-var', 'srcdir', HERE, '-var', 'res', f'{a.res:g}', '-var', 'seed',
+                    str(seed), '-var', 'matfile', os.path.abspath(a.matfile)]
+        pk = packings.ensure(os.path.abspath(a.lmp), os.path.join(HERE, 'in.hydrofracture'),
+                             geometry, packings.name('hydrofracture', res=a.res, seed=seed),
+                             os.path.join(os.path.abspath(a.out), 'packings'))
+        extra += ['-var', 'pkfile', pk]
     if 'dtdump' not in [nv[0] for nv in a.var]:
         extra += ['-var', 'dtdump', str(DTDUMP)]
     jobs = [(os.path.abspath(a.lmp), os.path.abspath(out), mu, a.res, a.np, not a.analyse_only,
