@@ -210,19 +210,20 @@ target_include_directories(test_lammps_datafile PRIVATE "${CMAKE_SOURCE_DIR}/src
 add_dependencies(test_lammps_datafile sphdemplugin)
 # (added one by one: gtest_discover_tests of CMake < 3.28 cannot give a test two labels)
 file(MAKE_DIRECTORY "${_rb_work}/datafile")
-foreach(t HybridSphereSphRoundTrip DEMBondsFormAnewFromPositions)
-  add_test(NAME robustness.DataFile.${t}
-           COMMAND $<TARGET_FILE:test_lammps_datafile> --gtest_filter=DataFile.${t}
+foreach(t DataFile.HybridSphereSphRoundTrip DataFile.DEMBondsSurviveRoundTrip
+          DataFile.DEMBondsSectionErrors LocalOutput.DumpLocalListsTheBreakLog)
+  add_test(NAME robustness.${t}
+           COMMAND $<TARGET_FILE:test_lammps_datafile> --gtest_filter=${t}
            WORKING_DIRECTORY "${_rb_work}/datafile")
-  set_tests_properties(robustness.DataFile.${t} PROPERTIES LABELS "robustness;lammps"
+  set_tests_properties(robustness.${t} PROPERTIES LABELS "robustness;lammps;reproducibility"
     ENVIRONMENT "${SPHDEM_TEST_ENV}")
 endforeach()
 file(MAKE_DIRECTORY "${_rb_work}/datafile_np2")
 add_test(NAME robustness.DataFile.np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
-                 $<TARGET_FILE:test_lammps_datafile> --gtest_filter=DataFile.*
+                 $<TARGET_FILE:test_lammps_datafile> --gtest_filter=DataFile.*:LocalOutput.*
          WORKING_DIRECTORY "${_rb_work}/datafile_np2")
-set_tests_properties(robustness.DataFile.np2 PROPERTIES LABELS "robustness;lammps;mpi"
+set_tests_properties(robustness.DataFile.np2 PROPERTIES LABELS "robustness;lammps;mpi;reproducibility"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2)
 
 # --- -DSPHDEM_SANITIZE=ON only: the sanitizers are live (cmake/SPHDEMSanitize.cmake) ------------

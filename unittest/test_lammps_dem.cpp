@@ -301,6 +301,11 @@ TEST(DEMInput, BadInputGivesClearErrors)
       {base("dem/latticebond tolerance -1", "1e6 0.01"), "tolerance must be >= 0"},
       {base("dem/latticebond maxbond 0", "1e6 0.01"), "maxbond must be in 1..64"},
       {base("dem/latticebond bogus 1", "1e6 0.01"), "Unknown pair_style dem/latticebond keyword"},
+      // issue 17: two damping keywords on one line (the last one won silently)
+      {base("dem/latticebond", "1e6 0.01 damp 1 zeta 0.5"),
+       "give one damping keyword, 'damp A' or 'zeta z'; got two: damp 1 and zeta 0.5"},
+      {base("dem/latticebond", "1e6 0.01 zeta 0.5 zeta 0.1"), "got two: zeta 0.5 and zeta 0.1"},
+      {base("dem/latticebond store/local brk 0", "1e6 0.01"), "store/local N must be >= 1"},
   };
   for (const auto &c : cases) {
     auto cmds = c.first;
@@ -308,6 +313,16 @@ TEST(DEMInput, BadInputGivesClearErrors)
     const std::string err = error_of(cmds);
     EXPECT_NE(err.find(c.second), std::string::npos)
         << "expected '" << c.second << "', got '" << err << "'";
+  }
+  // issue 17: a disk of radius 0 (it ran without an error)
+  {
+    auto cmds = two_disks();
+    cmds.insert(cmds.begin() + 12, "set atom 2 diameter 0");
+    cmds.push_back("run 0 post no");
+    const std::string err = error_of(cmds);
+    EXPECT_NE(err.find("atom 2 (type 1) has radius 0; every disk needs a radius > 0"),
+              std::string::npos)
+        << err;
   }
   // no radius (atom_style atomic)
   {

@@ -215,6 +215,18 @@ TEST(SPHPair, BadInputGivesClearErrors)
       {"keyword", {"pair_style sph/quintic/viscous viscosity fast"}, "viscosity form fast"},
       {"trace", {"pair_style sph/quintic/viscous trace 2"}, "trace must be in [0,1]"},
       {"unknown kw", {"pair_style sph/quintic/viscous foo"}, "Unknown pair_style"},
+      // issue 17: an h far larger than the periodic box (the run hung in the ghost set-up)
+      {"h huge", {"pair_coeff 1 1 1000 10 1 1e3"}, "is longer than the periodic box edge 0.004"},
+      {"h above box/3",
+       {"pair_coeff 1 1 1000 10 1 1.4e-3"},
+       "kernel support 0.0042 of type pair 1 1"},
+      // issue 17: a density of 0 or below ran with a viscous limit of 0 and a warning
+      {"rho zero",
+       {"pair_coeff 1 1 1000 10 1 1e-3", "set group all sph/rho 0", "fix int all sph/predcorr"},
+       "16 SPH particles of group all have a density rho <= 0 (atom 1: rho = 0)"},
+      {"rho negative",
+       {"pair_coeff 1 1 1000 10 1 1e-3", "set atom 5 sph/rho -2", "fix int all sph/predcorr"},
+       "1 SPH particles of group all have a density rho <= 0 (atom 5: rho = -2)"},
   };
   for (const auto &c : cases) {
     auto cmds = lattice_2d(4, "p p p");

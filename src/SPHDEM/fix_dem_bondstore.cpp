@@ -9,22 +9,48 @@
 #include "comm.h"
 #include "error.h"
 #include "memory.h"
+#include "tokenizer.h"
+
+#include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
 FixDEMBondStore::FixDEMBondStore(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), maxbond(0), nbond(nullptr), partner(nullptr), r0(nullptr), created(0),
-    nbroken(0)
+    nbroken(0), nintact(0), nread(0), nmax_store(0)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix DEM/BONDSTORE command (internal use)");
   maxbond = utils::inumeric(FLERR, arg[3], false, lmp);
   if (maxbond < 1) error->all(FLERR, "Fix DEM/BONDSTORE maxbond must be >= 1");
   restart_global = 1;
   restart_peratom = 1;
+  create_attribute = 1;    // atoms created later (create_atoms, read_data) start unbonded
   FixDEMBondStore::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) nbond[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   the data-file hooks are on once bonds exist (a packing without bonds writes a plain data
+   file); the intact count for the header is taken here, since write_data calls init() on every
+   rank before rank 0 writes the header
+------------------------------------------------------------------------- */
+
+void FixDEMBondStore::init()
+{
+  justread.clear();
+  bigint ends = 0, local = 0;
+  for (int i = 0; i < atom->nlocal; i++) local += nbond[i];
+  MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  nintact = ends / 2;
+  set_data_flags();
+}
+
+void FixDEMBondStore::set_data_flags()
+{
+  wd_header = created ? 2 : 0;
+  wd_section = created ? 1 : 0;
 }
 
 FixDEMBondStore::~FixDEMBondStore()
@@ -46,6 +72,20 @@ void FixDEMBondStore::grow_arrays(int nmax)
   memory->grow(nbond, nmax, "dem/bondstore:nbond");
   memory->grow(partner, nmax, maxbond, "dem/bondstore:partner");
   memory->grow(r0, nmax, maxbond, "dem/bondstore:r0");
+  // new slots hold no bonds until an atom is copied, exchanged or created into them
+  for (int i = nmax_store; i < nmax; i++) nbond[i] = 0;
+  nmax_store = MAX(nmax_store, nmax);
+}
+
+// a new atom starts unbonded, unless the DEMBonds section of the data file that created it gave
+// it bonds (read_data calls this for its atoms after reading every section)
+void FixDEMBondStore::set_arrays(int i)
+{
+  if (i < (int) justread.size() && justread[i]) {
+    justread[i] = 0;
+    return;
+  }
+  nbond[i] = 0;
 }
 
 void FixDEMBondStore::copy_arrays(int i, int j, int /*delflag*/)
@@ -132,6 +172,128 @@ void FixDEMBondStore::restart(char *buf)
   auto *list = (double *) buf;
   created = static_cast<int>(list[0]);
   nbroken = static_cast<bigint>(list[1]);
+  set_data_flags();
+}
+
+/* ----------------------------------------------------------------------
+   data file: "N dembonds" and "M broken dembonds" in the header (rank 0, from init()), then the
+   section DEMBonds, one line per bond end: id partner r0 (r0 in full: shortest round-trip form)
+------------------------------------------------------------------------- */
+
+void FixDEMBondStore::write_data_header(FILE *fp, int mth)
+{
+  if (mth == 0)
+    fmt::print(fp, "{} dembonds\n", nintact);
+  else
+    fmt::print(fp, "{} broken dembonds\n", nbroken);
+}
+
+void FixDEMBondStore::write_data_section_size(int /*mth*/, int &nx, int &ny)
+{
+  nx = 0;
+  for (int i = 0; i < atom->nlocal; i++) nx += nbond[i];
+  ny = 3;
+}
+
+void FixDEMBondStore::write_data_section_pack(int /*mth*/, double **buf)
+{
+  int m = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int b = 0; b < nbond[i]; b++) {
+      buf[m][0] = ubuf(atom->tag[i]).d;
+      buf[m][1] = ubuf(partner[i][b]).d;
+      buf[m][2] = r0[i][b];
+      m++;
+    }
+}
+
+void FixDEMBondStore::write_data_section_keyword(int /*mth*/, FILE *fp)
+{
+  fputs("\nDEMBonds # id partner r0: every intact bond of pair dem/latticebond, once from each "
+        "end, in the order of the atom's list\n\n",
+        fp);
+}
+
+void FixDEMBondStore::write_data_section(int /*mth*/, FILE *fp, int n, double **buf, int /*index*/)
+{
+  for (int m = 0; m < n; m++)
+    fmt::print(fp, "{} {} {}\n", (tagint) ubuf(buf[m][0]).i, (tagint) ubuf(buf[m][1]).i, buf[m][2]);
+}
+
+void FixDEMBondStore::read_data_header(char *line)
+{
+  ValueTokenizer words(line);
+  const bigint n = words.next_bigint();
+  if (words.has_next() && words.next_string() == "broken")
+    nbroken = n;
+  else
+    nread = n;
+  if (n < 0) error->all(FLERR, "Read_data: negative count in header line '{}'", utils::trim(line));
+}
+
+bigint FixDEMBondStore::read_data_skip_lines(char * /*keyword*/)
+{
+  return 2 * nread;
+}
+
+/* ----------------------------------------------------------------------
+   every rank reads every line and keeps the bond ends of its own atoms, in the file's order;
+   each line's atom must exist exactly once (one collective per chunk of lines)
+------------------------------------------------------------------------- */
+
+void FixDEMBondStore::read_data_section(char *keyword, int n, char *buf, tagint id_offset)
+{
+  const int nlocal = atom->nlocal;
+  int mine = 0, overflow = 0;
+  char *next;
+  for (int m = 0; m < n; m++) {
+    next = strchr(buf, '\n');
+    *next = '\0';
+    try {
+      ValueTokenizer words(utils::trim_comment(buf));
+      if (words.count() != 3)
+        error->all(FLERR, "Read_data {} section: expected 'id partner r0', got '{}'", keyword,
+                   utils::trim(buf));
+      const tagint id = words.next_tagint() + id_offset;
+      const tagint p = words.next_tagint() + id_offset;
+      const double len = words.next_double();
+      if (!(len > 0.0))
+        error->all(FLERR, "Read_data {} section: bond {} {} has rest length {}, not > 0", keyword,
+                   id, p, len);
+      if (p < 1 || p > atom->map_tag_max || p == id)
+        error->all(FLERR,
+                   "Read_data {} section: atom {} has bond partner {}, which is not in "
+                   "the system",
+                   keyword, id, p);
+      // (atom->map() does not check its range)
+      const int i = (id >= 1 && id <= atom->map_tag_max) ? atom->map(id) : -1;
+      if (i >= 0 && i < nlocal) {
+        mine++;
+        if (!add(i, p, len)) overflow = 1;
+        if (i >= (int) justread.size()) justread.resize(atom->nmax, 0);
+        justread[i] = 1;
+      }
+    } catch (TokenizerException &e) {
+      error->all(FLERR, "Read_data {} section: {} in line '{}'", keyword, e.what(),
+                 utils::trim(buf));
+    }
+    buf = next + 1;
+  }
+  int all = 0, anyover = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&overflow, &anyover, 1, MPI_INT, MPI_MAX, world);
+  if (anyover)
+    error->all(FLERR,
+               "Read_data {} section: an atom has more than maxbond = {} bonds; raise "
+               "pair_style dem/latticebond maxbond",
+               keyword, maxbond);
+  if (all != n)
+    error->all(FLERR,
+               "Read_data {} section: {} of {} bond ends name atoms that are not in the system "
+               "(or are read twice)",
+               keyword, n - all, n);
+  created = 1;
+  set_data_flags();
 }
 
 bool FixDEMBondStore::add(int i, tagint p, double len)

@@ -13,20 +13,28 @@ FixStyle(DEM/BONDSTORE,FixDEMBondStore);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Internal fix created by pair dem/latticebond: the per-atom list of intact bonds (partner
 // IDs and rest lengths). A broken bond is removed from both lists and never re-forms. The
-// lists migrate with their atoms, are sorted with them, and are written to restart files.
+// lists migrate with their atoms, are sorted with them, and are written to restart files and,
+// once bonds are formed, to data files (write_data): the header lines "N dembonds" and
+// "M broken dembonds" and the section DEMBonds, one line "id partner r0" per bond end, in the
+// order of each atom's list, which read_data ... fix SPHDEM_DEM_BONDS dembonds DEMBonds reads
+// back exactly (the lists, their order and the broken count).
 class FixDEMBondStore : public Fix {
  public:
   FixDEMBondStore(class LAMMPS *, int, char **);
   ~FixDEMBondStore() override;
   int setmask() override { return 0; }
+  void init() override;
 
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
@@ -35,6 +43,15 @@ class FixDEMBondStore : public Fix {
   int maxsize_restart() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+
+  void write_data_header(FILE *, int) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+  void read_data_header(char *) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
 
   // add a bond to local atom i; false if its list is full
   bool add(int i, tagint partner, double r0);
@@ -48,6 +65,13 @@ class FixDEMBondStore : public Fix {
   double **r0;
   int created;       // bonds have been formed (they are never formed twice)
   bigint nbroken;    // broken bonds so far (global)
+
+ private:
+  bigint nintact;    // intact bonds (global), counted at init() for the data file header
+  bigint nread;      // intact bonds announced by a data file's header
+  int nmax_store;    // slots whose bond count grow_arrays() has cleared
+  std::vector<char> justread;    // local atoms whose bonds read_data has just read
+  void set_data_flags();
 };
 
 }    // namespace LAMMPS_NS

@@ -12,6 +12,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "pair.h"
 #include "update.h"
@@ -125,6 +126,7 @@ void FixSPHPredCorr::reset_dt()
 
 void FixSPHPredCorr::setup(int /*vflag*/)
 {
+  check_density();
   if (!prev_valid) store_rates();
   prev_valid = 1;
   check_timestep();
@@ -199,6 +201,46 @@ void FixSPHPredCorr::final_integrate()
     PredictorCorrector::correct(rho[i], s[3], drho[i], dtv);
     s[7] = drho[i];
   }
+}
+
+/* ----------------------------------------------------------------------
+   every integrated SPH particle (of a type with an SPH material; DEM particles integrated by
+   this fix carry no density) needs a density > 0 (the pressure and the viscous terms divide by
+   rho^2): a 0 or negative density left by a missing or wrong 'set ... sph/rho' is an error,
+   named with the first such atom, not a run with a viscous limit of 0 (a non-finite density is
+   fix stability/guard's to name, with the step)
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::check_density()
+{
+  const double *rho = atom->rho;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  bigint nbad = 0;
+  tagint first = MAXTAGINT;
+  double firstval = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && sph->has_material(type[i]) && rho[i] <= 0.0) {
+      nbad++;
+      if (atom->tag[i] < first) {
+        first = atom->tag[i];
+        firstval = rho[i];
+      }
+    }
+  bigint nall = 0;
+  MPI_Allreduce(&nbad, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nall == 0) return;
+  // the atom with the lowest ID among them, and its density (no atom map needed)
+  tagint id = MAXTAGINT;
+  MPI_Allreduce(&first, &id, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  const double val = (first == id) ? firstval : 0.0;
+  double any = 0.0;
+  MPI_Allreduce(&val, &any, 1, MPI_DOUBLE, MPI_SUM, world);
+  error->all(FLERR,
+             "Fix sph/predcorr: {} SPH particles of group {} have a density rho <= 0 (atom {}: "
+             "rho = {}); SPH particles need rho > 0: set it, e.g. to rho0, with 'set group {} "
+             "sph/rho rho0'",
+             nall, group->names[igroup], id, any, group->names[igroup]);
 }
 
 /* ----------------------------------------------------------------------

@@ -57,6 +57,7 @@ class FixSPHPredCorr : public Fix {
   double limits[NLIMITS];    // cfl, viscous, force, min, dt
 
   void check_timestep();
+  void check_density();
   double group_state(int);
   void store_rates();
 };

@@ -20,6 +20,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_dem_bondstore.h"
+#include "fix_store_local.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -52,9 +53,9 @@ struct dbl3 {
 
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16),
-    fplog(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr), dampstyle(nullptr),
-    bondable(nullptr), khalf(nullptr), store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0),
-    mapped_ncalls(-1), nbond_ends(0.0)
+    fplog(nullptr), local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr),
+    dampc(nullptr), dampstyle(nullptr), bondable(nullptr), khalf(nullptr), store(nullptr),
+    listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -120,6 +121,9 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   const std::string oldlog = breaklog;
   breaklog.clear();
   bondlog.clear();
+  local_id.clear();
+  local_every = 0;
+  fix_local = nullptr;
   int iarg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
@@ -150,6 +154,15 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
       breaklog = arg[iarg + 1];
     } else if (strcmp(arg[iarg], "bondlog") == 0) {
       bondlog = arg[iarg + 1];
+    } else if (strcmp(arg[iarg], "store/local") == 0) {
+      if (iarg + 3 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style dem/latticebond store/local", error);
+      local_id = arg[iarg + 1];
+      local_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (local_every < 1)
+        error->all(FLERR, iarg + 2, "Pair_style dem/latticebond store/local N must be >= 1, got {}",
+                   local_every);
+      iarg++;
     } else {
       error->all(FLERR, iarg, "Unknown pair_style dem/latticebond keyword {}", arg[iarg]);
     }
@@ -160,6 +173,54 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
     fclose(fplog);
     fplog = nullptr;
   }
+  // the bond lists exist from here on once there is a box, so that read_data can fill them
+  // (read_data ... fix SPHDEM_DEM_BONDS dembonds DEMBonds)
+  if (domain->box_exist) {
+    find_store();
+    find_local_fix();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the bond lists: created once, found again after a restart or a new pair_style
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::find_store()
+{
+  auto fixes = modify->get_fix_by_style("^DEM/BONDSTORE$");
+  if (fixes.empty()) {
+    store = dynamic_cast<FixDEMBondStore *>(
+        modify->add_fix(fmt::format("{} all DEM/BONDSTORE {}", STORE_ID, maxbond)));
+  } else {
+    store = dynamic_cast<FixDEMBondStore *>(fixes[0]);
+    if (store->maxbond != maxbond)
+      error->all(FLERR, "Pair dem/latticebond maxbond {} differs from the existing bond lists' {}",
+                 maxbond, store->maxbond);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   store/local ID N: the breaks as local output (dump local) through LAMMPS's fix STORE/LOCAL,
+   made here (from pair_style on, once there is a box, so that a dump local can name it) unless
+   the deck defined it, with the columns of the break log
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::find_local_fix()
+{
+  fix_local = nullptr;
+  if (local_id.empty()) return;
+  auto *ifix = modify->get_fix_by_id(local_id);
+  if (!ifix)
+    ifix = modify->add_fix(
+        fmt::format("{} all STORE/LOCAL {} {}", local_id, local_every, BREAK_COLUMNS));
+  fix_local = dynamic_cast<FixStoreLocal *>(ifix);
+  if (!fix_local || strcmp(ifix->style, "STORE/LOCAL") != 0)
+    error->all(FLERR, "Pair dem/latticebond store/local: fix {} is a fix {}, not STORE/LOCAL",
+               local_id, ifix->style);
+  if (fix_local->nvalues != BREAK_COLUMNS)
+    error->all(FLERR,
+               "Pair dem/latticebond store/local: fix {} stores {} values, the breaks need {}",
+               local_id, fix_local->nvalues, BREAK_COLUMNS);
 }
 
 /* ----------------------------------------------------------------------
@@ -185,11 +246,17 @@ void PairDEMLatticeBond::coeff(int narg, char **arg)
                e);
   int dstyle = DAMP_NONE, bond = 1;
   double dval = 0.0;
-  int iarg = 4;
+  int iarg = 4, damparg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, std::string("pair_coeff dem/latticebond ") + arg[iarg], error);
     if (strcmp(arg[iarg], "damp") == 0 || strcmp(arg[iarg], "zeta") == 0) {
+      if (damparg)
+        error->all(FLERR, iarg,
+                   "Pair_coeff dem/latticebond: give one damping keyword, 'damp A' or 'zeta "
+                   "z'; got two: {} {} and {} {}",
+                   arg[damparg], arg[damparg + 1], arg[iarg], arg[iarg + 1]);
+      damparg = iarg;
       dstyle = (arg[iarg][0] == 'd') ? DAMP_ESYS : DAMP_RATIO;
       dval = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (dval < 0.0)
@@ -238,17 +305,12 @@ void PairDEMLatticeBond::init_style()
                "Pair dem/latticebond with damping needs ghost-atom velocities: add "
                "'comm_modify vel yes'");
 
-  // the bond lists: created once, found again after a restart or a new pair_style
-  auto fixes = modify->get_fix_by_style("^DEM/BONDSTORE$");
-  if (fixes.empty()) {
-    store = dynamic_cast<FixDEMBondStore *>(
-        modify->add_fix(fmt::format("{} all DEM/BONDSTORE {}", STORE_ID, maxbond)));
-  } else {
-    store = dynamic_cast<FixDEMBondStore *>(fixes[0]);
-    if (store->maxbond != maxbond)
-      error->all(FLERR, "Pair dem/latticebond maxbond {} differs from the existing bond lists' {}",
-                 maxbond, store->maxbond);
-  }
+  find_store();
+
+  find_local_fix();
+
+  // every atom of a type this style handles needs a radius
+  check_particles();
 
   // largest radius per type, for the cutoffs
   const int n = atom->ntypes + 1;
@@ -274,6 +336,38 @@ void PairDEMLatticeBond::init_style()
           "(x y z: bond midpoint)\n",
           fplog);
   }
+}
+
+/* ----------------------------------------------------------------------
+   a disk of a type this style handles (pair_coeff I I) needs a radius > 0: a radius of 0 makes
+   every contact and bond of it degenerate
+------------------------------------------------------------------------- */
+
+void PairDEMLatticeBond::check_particles()
+{
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  tagint first = MAXTAGINT;
+  double firstval = 0.0;
+  int firsttype = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!setflag[type[i]][type[i]]) continue;
+    if ((!(radius[i] > 0.0) || !std::isfinite(radius[i])) && atom->tag[i] < first) {
+      first = atom->tag[i];
+      firstval = radius[i];
+      firsttype = type[i];
+    }
+  }
+  tagint id = MAXTAGINT;
+  MPI_Allreduce(&first, &id, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (id == MAXTAGINT) return;
+  const double val[2] = {(first == id) ? firstval : 0.0, (first == id) ? (double) firsttype : 0.0};
+  double any[2];
+  MPI_Allreduce(val, any, 2, MPI_DOUBLE, MPI_SUM, world);
+  error->all(FLERR,
+             "Pair dem/latticebond: atom {} (type {}) has radius {}; every disk needs a radius > "
+             "0: set it with 'set ... diameter d'",
+             id, (int) any[1], any[0]);
 }
 
 void PairDEMLatticeBond::init_list(int id, NeighList *ptr)
@@ -470,6 +564,17 @@ bool PairDEMLatticeBond::exchange_breaks()
     if (jl >= 0 && jl < nlocal) store->remove(jl, ti);
   }
   store->nbroken += nrec;
+  // local output (store/local): the breaks this rank decided, in the columns of the break log
+  if (fix_local) {
+    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    for (int r = 0; r < (int) breaks.owner.size(); r++) {
+      double row[BREAK_COLUMNS] = {(double) update->ntimestep, now};
+      for (int c = 0; c < 5; c++) row[2 + c] = brec[5 * r + c];
+      const int i = breaks.owner[r];
+      const int j = atom->map((tagint) brec[5 * r + 1]);
+      fix_local->add_data(row, i, j >= 0 ? j : i);
+    }
+  }
   if (fplog) {
     std::vector<int> order(nrec);
     for (int r = 0; r < nrec; r++) order[r] = r;

@@ -52,6 +52,11 @@ class PairDEMLatticeBond : public Pair {
   int maxbond;
   std::string breaklog, bondlog;
   FILE *fplog;
+  // store/local ID N: the breaks as local output through LAMMPS's fix STORE/LOCAL (dump local)
+  static constexpr int BREAK_COLUMNS = 7;    // step time id_low id_high x y z
+  std::string local_id;
+  int local_every;
+  class FixStoreLocal *fix_local;
 
   // per type pair
   double **kstiff, **epsb, **dampc;
@@ -96,6 +101,9 @@ class PairDEMLatticeBond : public Pair {
   BreakList breaks;    // this step's, in bond order
 
   void allocate();
+  void find_store();
+  void find_local_fix();
+  void check_particles();
   void create_bonds();
   void write_bondlog();
   void check_timestep();

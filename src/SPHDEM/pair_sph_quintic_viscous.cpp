@@ -336,7 +336,18 @@ double PairSPHQuinticViscous::init_one(int i, int j)
   const int n = atom->ntypes + 1;
   kern[(size_t) i * n + j].set(hcoeff[i][j], domain->dimension);
   kern[(size_t) j * n + i] = kern[(size_t) i * n + j];
-  return kern[(size_t) i * n + j].cut;
+  const double cut = kern[(size_t) i * n + j].cut;
+  // a support longer than a periodic box edge makes every particle interact with its own images
+  // (and LAMMPS would build ghosts for every image: an h of metres in a millimetre box does not
+  // end): stop, and name the cause
+  for (int d = 0; d < domain->dimension; d++)
+    if (domain->periodicity[d] && cut > domain->prd[d])
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Pair sph/quintic/viscous: the kernel support {:.4g} of type pair {} {} (3 h, "
+                 "h = {:.4g}) is longer than the periodic box edge {:.4g} in {}; h is about the "
+                 "particle spacing: give a smaller h in pair_coeff",
+                 cut, i, j, hcoeff[i][j], domain->prd[d], "xyz"[d]);
+  return cut;
 }
 
 /* ---------------------------------------------------------------------- */
