@@ -9,9 +9,10 @@ include(${CMAKE_SOURCE_DIR}/cmake/SPHDEMSanitize.cmake)
 sphdem_sanitize_directory()
 
 # --- pure physics -----------------------------------------------------------------------------
-foreach(t kernel_quintic sph_operators)
+foreach(t kernel_quintic sph_operators repro_sum)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE sphdem_physics GTest::gtest_main)
+  target_include_directories(test_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")
   gtest_discover_tests(test_${t} TEST_PREFIX "physics." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
 endforeach()
 
@@ -34,6 +35,32 @@ foreach(t plugin sph_pair dem coupled fuzz omp)
                        DISCOVERY_MODE PRE_TEST)
 endforeach()
 
+# sphdem_var_args(<out> k v ...): the deck arguments -var k v ... of a list of names and values
+function(sphdem_var_args out)
+  set(vars)
+  list(LENGTH ARGN nv)
+  if(nv GREATER 0)
+    math(EXPR last "${nv} - 1")
+    foreach(k RANGE 0 ${last} 2)
+      math(EXPR kv "${k} + 1")
+      list(GET ARGN ${k} key)
+      list(GET ARGN ${kv} val)
+      list(APPEND vars -var ${key} ${val})
+    endforeach()
+  endif()
+  set(${out} ${vars} PARENT_SCOPE)
+endfunction()
+
+# sphdem_launch(<out> np): build/lmp on np MPI ranks
+function(sphdem_launch out np)
+  if(np EQUAL 1)
+    set(${out} "${CMAKE_BINARY_DIR}/lmp" PARENT_SCOPE)
+  else()
+    set(${out} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}
+               "${CMAKE_BINARY_DIR}/lmp" PARENT_SCOPE)
+  endif()
+endfunction()
+
 # --- example decks through build/lmp on 1 and 2 MPI ranks ------------------------------------
 # sphdem_deck_test(NAME <name> DIR <examples/...> INPUT <in.file> [VARS k v ...] [NPS 1 2]
 #                  [CHECK <cmd...>] [COMPARE <file>] [LABELS ...])
@@ -50,27 +77,12 @@ function(sphdem_deck_test)
   if(NOT D_NPS)
     set(D_NPS 1 2)
   endif()
-  set(vars)
-  list(LENGTH D_VARS nv)
-  if(nv GREATER 0)
-    math(EXPR last "${nv} - 1")
-    foreach(k RANGE 0 ${last} 2)
-      math(EXPR kv "${k} + 1")
-      list(GET D_VARS ${k} key)
-      list(GET D_VARS ${kv} val)
-      list(APPEND vars -var ${key} ${val})
-    endforeach()
-  endif()
+  sphdem_var_args(vars ${D_VARS})
   set(fixtures)
   foreach(np ${D_NPS})
     set(work "${CMAKE_BINARY_DIR}/decks/${D_NAME}_np${np}")
     file(MAKE_DIRECTORY "${work}")
-    if(np EQUAL 1)
-      set(launch "${CMAKE_BINARY_DIR}/lmp")
-    else()
-      set(launch ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS}
-                 "${CMAKE_BINARY_DIR}/lmp")
-    endif()
+    sphdem_launch(launch ${np})
     add_test(NAME deck.${D_NAME}.np${np}
              COMMAND ${launch} -in "${CMAKE_SOURCE_DIR}/${D_DIR}/${D_INPUT}" -log log.lammps
                      -var srcdir "${CMAKE_SOURCE_DIR}/${D_DIR}" ${vars}

@@ -11,6 +11,7 @@
 #include "memory.h"
 #include "tokenizer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -324,4 +325,21 @@ void FixDEMBondStore::remove(int i, tagint p)
     r0[i][k] = r0[i][k + 1];
   }
   nbond[i] = last;
+}
+
+void FixDEMBondStore::sort_lists()
+{
+  std::vector<std::pair<tagint, double>> tmp;
+  for (int i = 0; i < atom->nlocal; i++) {
+    tmp.clear();
+    for (int b = 0; b < nbond[i]; b++) tmp.emplace_back(partner[i][b], r0[i][b]);
+    std::sort(tmp.begin(), tmp.end(),
+              [](const std::pair<tagint, double> &a, const std::pair<tagint, double> &b) {
+                return a.first < b.first;
+              });
+    for (int b = 0; b < nbond[i]; b++) {
+      partner[i][b] = tmp[b].first;
+      r0[i][b] = tmp[b].second;
+    }
+  }
 }

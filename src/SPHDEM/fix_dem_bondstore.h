@@ -58,6 +58,8 @@ class FixDEMBondStore : public Fix {
   // remove the bond of local atom i with partner (if present)
   void remove(int i, tagint partner);
   int find(int i, tagint partner) const;
+  // every local atom's list in the order of the partners' IDs
+  void sort_lists();
 
   int maxbond;
   int *nbond;

@@ -17,6 +17,7 @@
 #include "variable.h"
 
 #include "physics/sphdem_wall.h"
+#include "sphdem_repro_sum.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -31,7 +32,7 @@ using SPHDEM::PlaneWall;
 ------------------------------------------------------------------------- */
 
 FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), kw(0.0), elapsed(0.0), energy(0.0)
+    Fix(lmp, narg, arg), kw(0.0), elapsed(0.0), energy(0.0), reproducible(0)
 {
   if (narg < 6)
     utils::missing_cmd_args(FLERR, "fix wall/dem: need k_w and at least one 'side position'",
@@ -48,6 +49,12 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
 
   int iarg = 4;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "reproducible") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix wall/dem reproducible", error);
+      reproducible = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+      continue;
+    }
     const int s = side_index(arg[iarg]);
     if (s < 0)
       error->all(FLERR, iarg, "Fix wall/dem: expected a wall side (xlo ... zhi), got {}",
@@ -70,7 +77,9 @@ FixWallDEM::FixWallDEM(LAMMPS *lmp, int narg, char **arg) :
     while (iarg < narg && side_index(arg[iarg]) < 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, std::string("fix wall/dem ") + arg[iarg], error);
-      if (strcmp(arg[iarg], "velocity") == 0) {
+      if (strcmp(arg[iarg], "reproducible") == 0) {
+        reproducible = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      } else if (strcmp(arg[iarg], "velocity") == 0) {
         if (w.mode == FORCE)
           error->all(FLERR, iarg, "Fix wall/dem: wall {} cannot have both velocity and force",
                      w.name);
@@ -186,13 +195,41 @@ void FixWallDEM::compute_loads_and_forces(bool last_positions)
       if (delta <= 0.0) continue;
       const double fn = PlaneWall::force(kw, delta);
       f[i][w.dim] += w.sign * fn;
-      local[k] += fn;
-      local[nw] += PlaneWall::energy(kw, delta);
+      if (reproducible) {
+        // the largest term, for the folds of the reproducible sum below
+        local[k] = MAX(local[k], fn);
+        local[nw] = MAX(local[nw], PlaneWall::energy(kw, delta));
+      } else {
+        local[k] += fn;
+        local[nw] += PlaneWall::energy(kw, delta);
+      }
     }
   }
-  MPI_Allreduce(local.data(), global.data(), nw + 1, MPI_DOUBLE, MPI_SUM, world);
-  for (int k = 0; k < nw; k++) walls[k].load = global[k];
-  energy = global[nw];
+  if (!reproducible) {
+    MPI_Allreduce(local.data(), global.data(), nw + 1, MPI_DOUBLE, MPI_SUM, world);
+    for (int k = 0; k < nw; k++) walls[k].load = global[k];
+    energy = global[nw];
+    return;
+  }
+  // reproducible yes: the loads and the energy summed independently of the decomposition
+  // (sphdem_repro_sum.h): the bounds first, then the terms again into two exact folds each
+  MPI_Allreduce(local.data(), global.data(), nw + 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<SPHDEM::ReproSum> rs(nw + 1);
+  for (int k = 0; k <= nw; k++) rs[k].setup(global[k], (double) atom->natoms);
+  std::vector<double> folds(2 * (nw + 1), 0.0), all(2 * (nw + 1), 0.0);
+  for (int k = 0; k < nw; k++) {
+    const Wall &w = walls[k];
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double delta = PlaneWall::overlap((x[i][w.dim] - w.pos_force) * w.sign, radius[i]);
+      if (delta <= 0.0) continue;
+      rs[k].add(PlaneWall::force(kw, delta), &folds[2 * k]);
+      rs[nw].add(PlaneWall::energy(kw, delta), &folds[2 * nw]);
+    }
+  }
+  MPI_Allreduce(folds.data(), all.data(), 2 * (nw + 1), MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < nw; k++) walls[k].load = SPHDEM::ReproSum::total(&all[2 * k]);
+  energy = SPHDEM::ReproSum::total(&all[2 * nw]);
 }
 
 void FixWallDEM::post_force(int /*vflag*/)

@@ -31,6 +31,7 @@ class FixWallDEM : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  bool is_reproducible() const { return reproducible != 0; }
 
  protected:
   enum { FIXED, VELOCITY, FORCE };
@@ -50,6 +51,7 @@ class FixWallDEM : public Fix {
   double kw;
   double elapsed;    // time since the fix was defined (s), for the ramps
   double energy;
+  int reproducible;    // loads summed over ranks independently of the decomposition
 
   void compute_loads_and_forces(bool last_positions);
 };

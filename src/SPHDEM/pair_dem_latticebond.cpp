@@ -21,6 +21,7 @@
 #include "fix.h"
 #include "fix_dem_bondstore.h"
 #include "fix_store_local.h"
+#include "fix_wall_dem.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -29,8 +30,11 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "pair_sph_quintic_viscous.h"
+
 #include "physics/sphdem_dem_bond.h"
 #include "physics/sphdem_predcorr.h"
+#include "sphdem_pair_order.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +56,7 @@ struct dbl3 {
 /* ---------------------------------------------------------------------- */
 
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
-    Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16),
+    Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16), ordered(0),
     fplog(nullptr), local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr),
     dampc(nullptr), dampstyle(nullptr), bondable(nullptr), khalf(nullptr), store(nullptr),
     listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
@@ -124,6 +128,7 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   local_id.clear();
   local_every = 0;
   fix_local = nullptr;
+  ordered = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
@@ -154,6 +159,8 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
       breaklog = arg[iarg + 1];
     } else if (strcmp(arg[iarg], "bondlog") == 0) {
       bondlog = arg[iarg + 1];
+    } else if (strcmp(arg[iarg], "reproducible") == 0) {
+      ordered = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "store/local") == 0) {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "pair_style dem/latticebond store/local", error);
@@ -311,6 +318,8 @@ void PairDEMLatticeBond::init_style()
 
   // every atom of a type this style handles needs a radius
   check_particles();
+  // reproducible yes on some of the run's styles and walls only
+  check_reproducible(lmp);
 
   // largest radius per type, for the cutoffs
   const int n = atom->ntypes + 1;
@@ -320,9 +329,13 @@ void PairDEMLatticeBond::init_style()
   maxrad.assign(n, 0.0);
   MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
 
-  neighbor->add_request(this, NeighConst::REQ_SIZE);
+  // reproducible yes: contacts from a full list sorted by partner ID, every bond and contact
+  // computed by both its atoms, each taking its own force (sphdem_pair_order.h)
+  neighbor->add_request(this, NeighConst::REQ_SIZE | (ordered ? NeighConst::REQ_FULL : 0));
+  no_virial_fdotr_compute = ordered ? 1 : 0;
   // settings, coefficients or the bond lists may have changed: map the bonds anew
   mapped_ncalls = -1;
+  sorted_ncalls = -1;
   if (create_flag && !store->created)
     neighbor
         ->add_request(this,
@@ -336,6 +349,32 @@ void PairDEMLatticeBond::init_style()
           "(x y z: bond midpoint)\n",
           fplog);
   }
+}
+
+PairDEMLatticeBond *PairDEMLatticeBond::find(LAMMPS *lmp)
+{
+  return dynamic_cast<PairDEMLatticeBond *>(lmp->force->pair_match("^dem/latticebond", 0));
+}
+
+void PairDEMLatticeBond::check_reproducible(LAMMPS *lmp)
+{
+  std::vector<std::string> yes, no;
+  auto *sph = PairSPHQuinticViscous::find(lmp);
+  auto *dem = find(lmp);
+  if (sph) (sph->reproducible() ? yes : no).emplace_back("the SPH pair style");
+  if (dem) (dem->reproducible() ? yes : no).emplace_back("pair dem/latticebond");
+  int wyes = 0, wno = 0;
+  for (auto *f : lmp->modify->get_fix_by_style("^wall/dem$")) {
+    auto *w = dynamic_cast<FixWallDEM *>(f);
+    if (w) (w->is_reproducible() ? wyes : wno)++;
+  }
+  if (wyes) yes.emplace_back(fmt::format("{} fix wall/dem", wyes));
+  if (wno) no.emplace_back(fmt::format("{} fix wall/dem", wno));
+  if (!yes.empty() && !no.empty() && lmp->comm->me == 0)
+    lmp->error->warning(FLERR,
+                        "reproducible yes is set on {}, but not on {}: the run depends on the "
+                        "number of ranks unless all of them have it",
+                        utils::join(yes, ", "), utils::join(no, ", "));
 }
 
 /* ----------------------------------------------------------------------
@@ -480,6 +519,8 @@ void PairDEMLatticeBond::create_bonds()
                "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond",
                maxbond);
   store->created = 1;
+  // reproducible yes: each atom's bonds in the order of the partners' IDs, not of the list
+  if (ordered) store->sort_lists();
   bigint ends = 0, local = 0;
   for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
   MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -619,18 +660,25 @@ void PairDEMLatticeBond::map_partners()
       const bool jlocal = j < nlocal;
       // the lower-ID atom's owner decides; the force: once by the lower-ID atom where ghost
       // forces are summed into their owners (newton on) or j is local, else on both ranks
+      // (reproducible yes: every bond end computes the force on its own atom)
       int flags = 0;
       if (t >= tag[i]) flags |= BOND_DECIDES;
-      if (!((jlocal || newton) && tag[i] > t)) flags |= BOND_FORCE;
+      if (ordered || !((jlocal || newton) && tag[i] > t)) flags |= BOND_FORCE;
       if (!flags) continue;
-      if (jlocal || newton) flags |= BOND_BOTH;
+      if (!ordered && (jlocal || newton)) flags |= BOND_BOTH;
       const double r0 = store->r0[i][b];
       bonds.push_back({i, j, flags, DEMBondLaw::break_length(r0, epsb[type[i]][type[j]]), r0});
     }
   }
   nbond_ends = ends;
 
-  // contact candidates: a bonded pair is skipped unless it is damped as touching
+  // contact candidates: a bonded pair is skipped unless it is damped as touching (reproducible
+  // yes: from the full list, sorted by partner ID after every build)
+  if (ordered && neighbor->ncalls != sorted_ncalls) {
+    SPHDEM::sort_neighbours(list->inum, list->ilist, list->numneigh, list->firstneigh, tag, atom->x,
+                            NEIGHMASK);
+    sorted_ncalls = neighbor->ncalls;
+  }
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -692,7 +740,7 @@ void PairDEMLatticeBond::compute(int eflag, int vflag)
   map_if_stale();
   double **f = atom->f;
   breaks.clear();
-  if (force->newton_pair) {
+  if (one_pass()) {
     bond_pass(PASS_DECIDE | PASS_FORCE, 0, (int) bonds.size(), f, nullptr, breaks);
     if (exchange_breaks()) map_partners();
   } else {
@@ -709,70 +757,81 @@ void PairDEMLatticeBond::compute(int eflag, int vflag)
    the template ladders of the passes
 ------------------------------------------------------------------------- */
 
+bool PairDEMLatticeBond::one_pass() const
+{
+  return force->newton_pair && !ordered;
+}
+
+int PairDEMLatticeBond::pair_order() const
+{
+  return ordered ? SPHDEM::FULL_OWN : force->newton_pair;
+}
+
 void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrData *thr,
                                    BreakList &brk)
 {
+  const int order = pair_order();
+#define SPHDEM_BONDS(EV, E)                                           \
+  if (order == SPHDEM::FULL_OWN)                                      \
+    eval_bonds<EV, E, SPHDEM::FULL_OWN>(mode, from, to, f, thr, brk); \
+  else if (order)                                                     \
+    eval_bonds<EV, E, 1>(mode, from, to, f, thr, brk);                \
+  else                                                                \
+    eval_bonds<EV, E, 0>(mode, from, to, f, thr, brk);
   if (evflag) {
     if (eflag_either) {
-      if (force->newton_pair)
-        eval_bonds<1, 1, 1>(mode, from, to, f, thr, brk);
-      else
-        eval_bonds<1, 1, 0>(mode, from, to, f, thr, brk);
+      SPHDEM_BONDS(1, 1)
     } else {
-      if (force->newton_pair)
-        eval_bonds<1, 0, 1>(mode, from, to, f, thr, brk);
-      else
-        eval_bonds<1, 0, 0>(mode, from, to, f, thr, brk);
+      SPHDEM_BONDS(1, 0)
     }
   } else {
-    if (force->newton_pair)
-      eval_bonds<0, 0, 1>(mode, from, to, f, thr, brk);
-    else
-      eval_bonds<0, 0, 0>(mode, from, to, f, thr, brk);
+    SPHDEM_BONDS(0, 0)
   }
+#undef SPHDEM_BONDS
 }
 
 template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
 void PairDEMLatticeBond::eval_bonds(int mode, int from, int to, double **f, ThrData *thr,
                                     BreakList &brk)
 {
-  if constexpr (NEWTON_PAIR) {
+  if constexpr (NEWTON_PAIR == 1) {
     // decisions and forces in one pass
     if (damp_bonds)
       bond_loop<EVFLAG, EFLAG, 1, 1, 1, 1>(from, to, f, thr, brk);
     else
       bond_loop<EVFLAG, EFLAG, 1, 0, 1, 1>(from, to, f, thr, brk);
   } else {
-    if (mode & PASS_DECIDE) bond_loop<0, 0, 0, 0, 1, 0>(from, to, f, thr, brk);
+    // newton off, or reproducible yes (every bond end its own force): first the decisions
+    if (mode & PASS_DECIDE) bond_loop<0, 0, NEWTON_PAIR, 0, 1, 0>(from, to, f, thr, brk);
     if (mode & PASS_FORCE) {
       if (damp_bonds)
-        bond_loop<EVFLAG, EFLAG, 0, 1, 0, 1>(from, to, f, thr, brk);
+        bond_loop<EVFLAG, EFLAG, NEWTON_PAIR, 1, 0, 1>(from, to, f, thr, brk);
       else
-        bond_loop<EVFLAG, EFLAG, 0, 0, 0, 1>(from, to, f, thr, brk);
+        bond_loop<EVFLAG, EFLAG, NEWTON_PAIR, 0, 0, 1>(from, to, f, thr, brk);
     }
   }
 }
 
 void PairDEMLatticeBond::contact_pass(int iifrom, int iito, double **f, ThrData *thr)
 {
+  const int order = pair_order();
+#define SPHDEM_CONTACTS(EV, E)                                   \
+  if (order == SPHDEM::FULL_OWN)                                 \
+    contact_loop<EV, E, SPHDEM::FULL_OWN>(iifrom, iito, f, thr); \
+  else if (order)                                                \
+    contact_loop<EV, E, 1>(iifrom, iito, f, thr);                \
+  else                                                           \
+    contact_loop<EV, E, 0>(iifrom, iito, f, thr);
   if (evflag) {
     if (eflag_either) {
-      if (force->newton_pair)
-        contact_loop<1, 1, 1>(iifrom, iito, f, thr);
-      else
-        contact_loop<1, 1, 0>(iifrom, iito, f, thr);
+      SPHDEM_CONTACTS(1, 1)
     } else {
-      if (force->newton_pair)
-        contact_loop<1, 0, 1>(iifrom, iito, f, thr);
-      else
-        contact_loop<1, 0, 0>(iifrom, iito, f, thr);
+      SPHDEM_CONTACTS(1, 0)
     }
   } else {
-    if (force->newton_pair)
-      contact_loop<0, 0, 1>(iifrom, iito, f, thr);
-    else
-      contact_loop<0, 0, 0>(iifrom, iito, f, thr);
+    SPHDEM_CONTACTS(0, 0)
   }
+#undef SPHDEM_CONTACTS
 }
 
 /* ----------------------------------------------------------------------
@@ -797,7 +856,7 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
   for (int n = from; n < to; n++) {
     const BondRef &bd = bl[n];
     // with newton on every visited bond is decided and computed here
-    if (!NEWTON_PAIR) {
+    if (NEWTON_PAIR != 1) {
       if (DECIDE && !(bd.flags & BOND_DECIDES)) continue;
       if (FORCE && !(bd.flags & BOND_FORCE)) continue;
     }
@@ -826,7 +885,7 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
     f[i].x += fx;
     f[i].y += fy;
     f[i].z += fz;
-    const bool both = NEWTON_PAIR || (bd.flags & BOND_BOTH);
+    const bool both = (NEWTON_PAIR == 1) || (bd.flags & BOND_BOTH);
     if (both) {
       f[j].x -= fx;
       f[j].y -= fy;
@@ -834,10 +893,12 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
     }
     if (EVFLAG) {
       const double ebond = EFLAG ? DEMBondLaw::bond_energy(kij, r, bd.r0) : 0.0;
+      // reproducible yes: each end tallies its half (full-list tally)
+      const int how = (NEWTON_PAIR == SPHDEM::FULL_OWN) ? SPHDEM::FULL_OWN : (both ? 1 : 0);
       if (thr)
-        tally_thr(thr, i, j, nlocal, both ? 1 : 0, ebond, fx, fy, fz, delx, dely, delz);
+        tally_thr(thr, i, j, nlocal, how, ebond, fx, fy, fz, delx, dely, delz);
       else
-        ev_tally_xyz(i, j, nlocal, both ? 1 : 0, ebond, 0.0, fx, fy, fz, delx, dely, delz);
+        tally(i, j, nlocal, how, ebond, fx, fy, fz, delx, dely, delz);
     }
   }
 }
@@ -899,7 +960,7 @@ void PairDEMLatticeBond::contact_loop(int iifrom, int iito, double **fthr, ThrDa
       f[i].x += fx;
       f[i].y += fy;
       f[i].z += fz;
-      if (NEWTON_PAIR || j < nlocal) {
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         f[j].x -= fx;
         f[j].y -= fy;
         f[j].z -= fz;
@@ -908,13 +969,23 @@ void PairDEMLatticeBond::contact_loop(int iifrom, int iito, double **fthr, ThrDa
         if (thr)
           tally_thr(thr, i, j, nlocal, NEWTON_PAIR, evdwl, fx, fy, fz, delx, dely, delz);
         else
-          ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+          tally(i, j, nlocal, NEWTON_PAIR, evdwl, fx, fy, fz, delx, dely, delz);
       }
     }
   }
 }
 
 /* ---------------------------------------------------------------------- */
+
+// a pair's energy and virial: half a pair per visit (SPHDEM::FULL_OWN), else as ev_tally_xyz
+void PairDEMLatticeBond::tally(int i, int j, int nlocal, int how, double evdwl, double fx,
+                               double fy, double fz, double delx, double dely, double delz)
+{
+  if (how == SPHDEM::FULL_OWN)
+    ev_tally_xyz_full(i, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+  else
+    ev_tally_xyz(i, j, nlocal, how, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+}
 
 void PairDEMLatticeBond::write_restart(FILE *fp)
 {

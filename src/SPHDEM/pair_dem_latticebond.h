@@ -39,6 +39,14 @@ class PairDEMLatticeBond : public Pair {
   void *extract_peratom(const char *, int &) override;
   double memory_usage() override;
 
+  // reproducible yes: the same result on any number of ranks (sphdem_pair_order.h)
+  bool reproducible() const { return ordered != 0; }
+  // the pair dem/latticebond of the run, alone or in a hybrid, or null
+  static PairDEMLatticeBond *find(class LAMMPS *lmp);
+  // a warning when some of the run's SPHDEM pair styles and fix wall/dem have reproducible
+  // yes and others not (then the run is not reproducible)
+  static void check_reproducible(class LAMMPS *lmp);
+
  protected:
   enum { R0_SUM = 0, R0_INITIAL = 1 };
   // damping styles: SPHDEM::DEMBondLaw::DAMP_NONE, DAMP_ESYS, DAMP_RATIO
@@ -50,6 +58,7 @@ class PairDEMLatticeBond : public Pair {
   int create_flag;    // form bonds at the first setup
   int damp_bonds;     // damp every intact bond, not only touching pairs
   int maxbond;
+  int ordered;    // reproducible yes: full list sorted by ID, each atom its own forces
   std::string breaklog, bondlog;
   FILE *fplog;
   // store/local ID N: the breaks as local output through LAMMPS's fix STORE/LOCAL (dump local)
@@ -87,6 +96,7 @@ class PairDEMLatticeBond : public Pair {
   static constexpr int CONTACT_BONDED = 1 << 30;
   std::vector<int> cfirst, cneigh;
   bigint mapped_ncalls;    // neighbor->ncalls when the maps were built; -1: stale
+  bigint sorted_ncalls;    // neighbor->ncalls when the full list was sorted (reproducible yes)
   double nbond_ends;       // local bond ends, for pvector
   // the breaks a pass decided: (tag_lo tag_hi x y z) and the local atom (lower ID) of each
   struct BreakList {
@@ -111,6 +121,11 @@ class PairDEMLatticeBond : public Pair {
   void map_partners();
   bool exchange_breaks();
   void set_pvector();
+  // decisions and bond forces in one pass (newton on, half list), else a decision pass first
+  bool one_pass() const;
+  // the mode of the loops: SPHDEM::FULL_OWN (reproducible yes), else the newton setting
+  int pair_order() const;
+  void tally(int, int, int, int, double, double, double, double, double, double, double);
 
   // the passes, on a range of the bonds (bond_pass) or of the half list (contact_pass), with
   // forces into f and tallies into thr (nullptr: this style's own accumulators); the /omp
@@ -119,7 +134,8 @@ class PairDEMLatticeBond : public Pair {
   enum { PASS_DECIDE = 1, PASS_FORCE = 2 };
   void bond_pass(int mode, int from, int to, double **f, class ThrData *thr, BreakList &brk);
   void contact_pass(int iifrom, int iito, double **f, class ThrData *thr);
-  // the tally of a thread (the /omp variant); only called with thr != nullptr
+  // the tally of a thread (the /omp variant; the fifth argument as for tally()); only called
+  // with thr != nullptr
   virtual void tally_thr(class ThrData *, int, int, int, int, double, double, double, double,
                          double, double, double)
   {

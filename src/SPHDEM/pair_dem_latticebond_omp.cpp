@@ -21,6 +21,8 @@
 #include "thr_data.h"
 #include "timer.h"
 
+#include "sphdem_pair_order.h"
+
 using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
@@ -43,10 +45,10 @@ void PairDEMLatticeBondOMP::compute(int eflag, int vflag)
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
-  const int newton = force->newton_pair;
+  const int onepass = one_pass();
   thrbreaks.resize(nthreads);
 
-  // the break decisions (with newton on, with the bond forces)
+  // the break decisions (with newton on and a half list, with the bond forces)
 #if defined(_OPENMP)
 #pragma omp parallel
 #endif
@@ -57,7 +59,7 @@ void PairDEMLatticeBondOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
     thrbreaks[tid].clear();
-    bond_pass(newton ? PASS_DECIDE | PASS_FORCE : PASS_DECIDE, from, to, thr->get_f(), thr,
+    bond_pass(onepass ? PASS_DECIDE | PASS_FORCE : PASS_DECIDE, from, to, thr->get_f(), thr,
               thrbreaks[tid]);
     thr->timer(Timer::PAIR);
   }
@@ -70,7 +72,7 @@ void PairDEMLatticeBondOMP::compute(int eflag, int vflag)
   }
   if (exchange_breaks()) map_partners();
 
-    // with newton off the bond forces; the contacts
+    // with newton off (or reproducible yes) the bond forces; the contacts
 #if defined(_OPENMP)
 #pragma omp parallel
 #endif
@@ -79,7 +81,7 @@ void PairDEMLatticeBondOMP::compute(int eflag, int vflag)
     loop_setup_thr(from, to, tid, (int) bonds.size(), nthreads);
     ThrData *const thr = fix->get_thr(tid);
     thr->timer(Timer::START);
-    if (!newton) bond_pass(PASS_FORCE, from, to, thr->get_f(), thr, thrbreaks[tid]);
+    if (!onepass) bond_pass(PASS_FORCE, from, to, thr->get_f(), thr, thrbreaks[tid]);
     loop_setup_thr(from, to, tid, list->inum, nthreads);
     contact_pass(from, to, thr->get_f(), thr);
     thr->timer(Timer::PAIR);
@@ -90,11 +92,14 @@ void PairDEMLatticeBondOMP::compute(int eflag, int vflag)
 
 /* ---------------------------------------------------------------------- */
 
-void PairDEMLatticeBondOMP::tally_thr(ThrData *thr, int i, int j, int nlocal, int newton_pair,
-                                      double evdwl, double fx, double fy, double fz, double delx,
-                                      double dely, double delz)
+void PairDEMLatticeBondOMP::tally_thr(ThrData *thr, int i, int j, int nlocal, int how, double evdwl,
+                                      double fx, double fy, double fz, double delx, double dely,
+                                      double delz)
 {
-  ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
+  if (how == SPHDEM::FULL_OWN)
+    ev_tally_xyz_full_thr(this, i, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
+  else
+    ev_tally_xyz_thr(this, i, j, nlocal, how, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -19,6 +19,7 @@
 #include "neighbor.h"
 
 #include "physics/sphdem_dem_bond.h"
+#include "sphdem_pair_order.h"
 
 #include <cstring>
 
@@ -275,6 +276,7 @@ void PairSPHDEMCoupled::filter_lists()
 
 void PairSPHDEMCoupled::select_pairs()
 {
+  sort_neighbours_if_rebuilt();
   if (neighbor->lastcall != last_build) {
     filter_lists();
     last_build = neighbor->lastcall;
@@ -310,13 +312,18 @@ void PairSPHDEMCoupled::compute(int eflag, int vflag)
 {
   PairSPHQuinticViscous::compute(eflag, vflag);
   if (dem_inum == 0) return;
+  const int mode = pair_order();
   if (evflag) {
-    if (force->newton_pair)
+    if (mode == SPHDEM::FULL_OWN)
+      contact_pass<1, SPHDEM::FULL_OWN>();
+    else if (mode)
       contact_pass<1, 1>();
     else
       contact_pass<1, 0>();
   } else {
-    if (force->newton_pair)
+    if (mode == SPHDEM::FULL_OWN)
+      contact_pass<0, SPHDEM::FULL_OWN>();
+    else if (mode)
       contact_pass<0, 1>();
     else
       contact_pass<0, 0>();
@@ -360,15 +367,18 @@ template <int EVFLAG, int NEWTON_PAIR> void PairSPHDEMCoupled::contact_pass()
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
-      if (NEWTON_PAIR || j < nlocal) {
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
       }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR,
-                     eflag_either ? DEMBondLaw::contact_energy(kij, r, radsum) : 0.0, 0.0, fx, fy,
-                     fz, delx, dely, delz);
+      if (EVFLAG) {
+        const double e = eflag_either ? DEMBondLaw::contact_energy(kij, r, radsum) : 0.0;
+        if (NEWTON_PAIR == SPHDEM::FULL_OWN)
+          ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, delx, dely, delz);
+        else
+          ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, e, 0.0, fx, fy, fz, delx, dely, delz);
+      }
     }
   }
 }

@@ -19,8 +19,11 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include "pair_dem_latticebond.h"
+
 #include "physics/sphdem_boundary_adami.h"
 #include "physics/sphdem_sph_stress.h"
+#include "sphdem_pair_order.h"
 
 #include <cmath>
 #include <cstring>
@@ -41,10 +44,11 @@ struct vec3 {
 
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
-    bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), hcoeff(nullptr), nmax(0), eps(nullptr),
-    gradv(nullptr), sfac(nullptr), vol(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr),
-    ncomp(6), ngrad(9), stab_beta(0.0), comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1),
-    maxpair_i(0), maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
+    bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), ordered(0), sorted_build(-1),
+    hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr), sfac(nullptr), vol(nullptr),
+    pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6), ngrad(9), stab_beta(0.0),
+    comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1), maxpair_i(0), maxpair(0),
+    pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -122,9 +126,15 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   rep_group.clear();
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
+  ordered = 0;
   int iarg = 0;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "viscosity") == 0) {
+    if (strcmp(arg[iarg], "reproducible") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous reproducible", error);
+      ordered = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "viscosity") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous viscosity", error);
       if (strcmp(arg[iarg + 1], "full") == 0)
@@ -315,7 +325,28 @@ void PairSPHQuinticViscous::init_style()
                      repulsion.r0, 3.0 * hcoeff[i][j], i, j);
   }
 
-  neighbor->add_request(this);
+  // reproducible yes: a full list, each atom summing its own pairs (no f.r virial: the ghosts
+  // carry no forces)
+  neighbor->add_request(this, ordered ? NeighConst::REQ_FULL : NeighConst::REQ_DEFAULT);
+  no_virial_fdotr_compute = ordered ? 1 : 0;
+  sorted_build = -1;
+  // some styles and walls with reproducible yes, others not (pair dem/latticebond checks it
+  // where it is in the run)
+  if (!PairDEMLatticeBond::find(lmp)) PairDEMLatticeBond::check_reproducible(lmp);
+}
+
+int PairSPHQuinticViscous::pair_order() const
+{
+  return ordered ? SPHDEM::FULL_OWN : force->newton_pair;
+}
+
+// the full list in the order of the partners' IDs, after every build
+void PairSPHQuinticViscous::sort_neighbours_if_rebuilt()
+{
+  if (!ordered || neighbor->lastcall == sorted_build) return;
+  SPHDEM::sort_neighbours(list->inum, list->ilist, list->numneigh, list->firstneigh, atom->tag,
+                          atom->x, NEIGHMASK);
+  sorted_build = neighbor->lastcall;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -386,6 +417,7 @@ void PairSPHQuinticViscous::grow_peratom()
 
 void PairSPHQuinticViscous::select_pairs()
 {
+  sort_neighbours_if_rebuilt();
   lv.inum = list->inum;
   lv.ilist = list->ilist;
   lv.numneigh = list->numneigh;
@@ -447,14 +479,18 @@ int PairSPHQuinticViscous::nsum_boundary() const
 
 void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, double **f)
 {
-  const int newton = force->newton_pair;
+  const int mode = pair_order();
   if (evflag_) {
-    if (newton)
+    if (mode == SPHDEM::FULL_OWN)
+      repulsion_loop<1, SPHDEM::FULL_OWN>(iifrom, iito, f);
+    else if (mode)
       repulsion_loop<1, 1>(iifrom, iito, f);
     else
       repulsion_loop<1, 0>(iifrom, iito, f);
   } else {
-    if (newton)
+    if (mode == SPHDEM::FULL_OWN)
+      repulsion_loop<0, SPHDEM::FULL_OWN>(iifrom, iito, f);
+    else if (mode)
       repulsion_loop<0, 1>(iifrom, iito, f);
     else
       repulsion_loop<0, 0>(iifrom, iito, f);
@@ -463,7 +499,10 @@ void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, d
 
 void PairSPHQuinticViscous::boundary_range(int iifrom, int iito, double *B)
 {
-  if (force->newton_pair)
+  const int mode = pair_order();
+  if (mode == SPHDEM::FULL_OWN)
+    boundary_loop<SPHDEM::FULL_OWN>(iifrom, iito, B);
+  else if (mode)
     boundary_loop<1>(iifrom, iito, B);
   else
     boundary_loop<0>(iifrom, iito, B);
@@ -472,14 +511,18 @@ void PairSPHQuinticViscous::boundary_range(int iifrom, int iito, double *B)
 void PairSPHQuinticViscous::strain_rate_range(const double *const *v, int iifrom, int iito,
                                               double *G)
 {
-  const int newton = force->newton_pair;
+  const int mode = pair_order();
   if (dim == 2) {
-    if (newton)
+    if (mode == SPHDEM::FULL_OWN)
+      strain_rate_loop<SPHDEM::FULL_OWN, 2>(v, iifrom, iito, G);
+    else if (mode)
       strain_rate_loop<1, 2>(v, iifrom, iito, G);
     else
       strain_rate_loop<0, 2>(v, iifrom, iito, G);
   } else {
-    if (newton)
+    if (mode == SPHDEM::FULL_OWN)
+      strain_rate_loop<SPHDEM::FULL_OWN, 3>(v, iifrom, iito, G);
+    else if (mode)
       strain_rate_loop<1, 3>(v, iifrom, iito, G);
     else
       strain_rate_loop<0, 3>(v, iifrom, iito, G);
@@ -497,18 +540,22 @@ void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
 void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int iifrom, int iito,
                                        double **f, double *drho)
 {
-  const int newton = force->newton_pair;
-#define SPHDEM_EVAL(V, D)                         \
-  if (evflag_) {                                  \
-    if (newton)                                   \
-      eval<1, 1, V, D>(v, iifrom, iito, f, drho); \
-    else                                          \
-      eval<1, 0, V, D>(v, iifrom, iito, f, drho); \
-  } else {                                        \
-    if (newton)                                   \
-      eval<0, 1, V, D>(v, iifrom, iito, f, drho); \
-    else                                          \
-      eval<0, 0, V, D>(v, iifrom, iito, f, drho); \
+  const int mode = pair_order();
+#define SPHDEM_EVAL(V, D)                                        \
+  if (evflag_) {                                                 \
+    if (mode == SPHDEM::FULL_OWN)                                \
+      eval<1, SPHDEM::FULL_OWN, V, D>(v, iifrom, iito, f, drho); \
+    else if (mode)                                               \
+      eval<1, 1, V, D>(v, iifrom, iito, f, drho);                \
+    else                                                         \
+      eval<1, 0, V, D>(v, iifrom, iito, f, drho);                \
+  } else {                                                       \
+    if (mode == SPHDEM::FULL_OWN)                                \
+      eval<0, SPHDEM::FULL_OWN, V, D>(v, iifrom, iito, f, drho); \
+    else if (mode)                                               \
+      eval<0, 1, V, D>(v, iifrom, iito, f, drho);                \
+    else                                                         \
+      eval<0, 0, V, D>(v, iifrom, iito, f, drho);                \
   }
 
   if (dim == 2) {
@@ -576,12 +623,17 @@ void PairSPHQuinticViscous::repulsion_loop(int iifrom, int iito, double **const 
       f[i][0] += delx * fpair;
       f[i][1] += dely * fpair;
       f[i][2] += delz * fpair;
-      if (NEWTON_PAIR || j < nlocal) {
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         f[j][0] -= delx * fpair;
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if (EVFLAG) ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, delx, dely, delz);
+      if (EVFLAG) {
+        if (NEWTON_PAIR == SPHDEM::FULL_OWN)
+          ev_tally_full(i, 0.0, 0.0, fpair, delx, dely, delz);
+        else
+          ev_tally(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fpair, delx, dely, delz);
+      }
     }
   }
 }
@@ -655,7 +707,7 @@ void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
       const double gdr = gvec[0] * delx + gvec[1] * dely + gvec[2] * delz;    // g . (x_i - x_j)
       if (ib)
         SPHDEM::AdamiBoundary::add_fluid(B + (size_t) i * NS, W, v[j], pressure[j], rho[j], gdr);
-      else if (NEWTON_PAIR || j < nlocal)
+      else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
         SPHDEM::AdamiBoundary::add_fluid(B + (size_t) j * NS, W, v[i], pressure[i], rho[i], -gdr);
     }
   }
@@ -664,7 +716,7 @@ void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
 void PairSPHQuinticViscous::boundary_comm_reverse()
 {
   comm_stage = COMM_BSUM;
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair && !ordered) comm->reverse_comm(this);
 }
 
 void PairSPHQuinticViscous::boundary_extrapolate(int ifrom, int ito)
@@ -745,7 +797,7 @@ void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int i
       const double vji[3] = {vv[j].x - vi[0], vv[j].y - vi[1], (DIM == 3) ? vv[j].z - vi[2] : 0.0};
       const double volj = V[j];
       SPHDEM::add_velgrad_pair<DIM>(Gi, volj, vji, g);
-      if (NEWTON_PAIR || j < nlocal)
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
         SPHDEM::add_velgrad_pair<DIM>(G + (size_t) j * NG, voli, vji, g);
     }
     pair_cnt[ii] = npair;
@@ -786,7 +838,7 @@ void PairSPHQuinticViscous::pair_cache_setup()
 void PairSPHQuinticViscous::strain_rate_comm()
 {
   comm_stage = COMM_EPS;
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair && !ordered) comm->reverse_comm(this);
   comm->forward_comm(this);
 }
 
@@ -928,13 +980,18 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
       fyi += fy;
       fzi += fz;
       drhoi += mj * vdotg;
-      if (NEWTON_PAIR || j < nlocal) {
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         ff[j].x -= fx;
         ff[j].y -= fy;
         if (DIM == 3) ff[j].z -= fz;
         drho[j] += mi * vdotg;
       }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+      if (EVFLAG) {
+        if (NEWTON_PAIR == SPHDEM::FULL_OWN)
+          ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+        else
+          ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+      }
     }
     ff[i].x += fxi;
     ff[i].y += fyi;

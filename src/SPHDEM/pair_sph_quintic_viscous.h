@@ -57,6 +57,8 @@ class PairSPHQuinticViscous : public Pair {
   double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
   // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a virtual DEM type
   bool has_material(int itype) const { return material_set[itype] != 0; }
+  // reproducible yes: the same result on any number of ranks (sphdem_pair_order.h)
+  bool reproducible() const { return ordered != 0; }
   // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or sph-dem/coupled),
   // or null
   static PairSPHQuinticViscous *find(class LAMMPS *lmp);
@@ -73,6 +75,13 @@ class PairSPHQuinticViscous : public Pair {
   std::string rep_group;    // repulsion keyword: boundary group, D, r0
   int rep_groupbit;
   SPHDEM::BoundaryRepulsion repulsion;
+  // reproducible yes: a full neighbour list sorted by partner ID, every atom summing its own
+  // pairs (sphdem_pair_order.h): the same result on any number of ranks and threads
+  int ordered;
+  bigint sorted_build;    // neighbor->lastcall when the list was last sorted
+  // the mode of the neighbour loops: SPHDEM::FULL_OWN, or the half list's newton setting
+  int pair_order() const;
+  void sort_neighbours_if_rebuilt();
 
   // per type (1..ntypes)
   std::vector<SPHDEM::TaitEOS> eos;

@@ -12,7 +12,8 @@ relative to themselves, and the bond-break records (step, id_low, id_high) must 
 in order, with midpoints within rtol relative of the lattice coordinates. With --restart, the
 second half of a split run (SECOND_DIR) is compared with the unbroken run (WHOLE_DIR), and the
 break records of both halves (FIRST_DIR then SECOND_DIR) with the unbroken run's. rtol 0
-demands bitwise equality. Prints the largest differences found.
+demands bitwise equality (--state-rtol sets the tolerance of state.dat apart). Prints the
+largest differences found.
 """
 import argparse
 import os
@@ -49,7 +50,8 @@ def breaks(*paths):
     return rec
 
 
-def compare(ref_dir, other_dir, first_dir, rtol, min_breaks):
+def compare(ref_dir, other_dir, first_dir, rtol, min_breaks, state_rtol=None):
+    state_rtol = rtol if state_rtol is None else state_rtol
     ok = True
     cols, a = dump(os.path.join(ref_dir, 'final.dump'))
     c2, b = dump(os.path.join(other_dir, 'final.dump'))
@@ -71,7 +73,7 @@ def compare(ref_dir, other_dir, first_dir, rtol, min_breaks):
         return False
     srel = np.abs(sb - sa) / np.maximum(np.abs(sa), 1e-300)
     srel[(sa == 0) & (sb == 0)] = 0.0
-    ok &= float(srel.max()) <= rtol
+    ok &= float(srel.max()) <= state_rtol
     print(f'{other_dir}: state.dat largest relative difference {srel.max():.3e} '
           f'(reference {" ".join(f"{v:.10g}" for v in sa)})')
     ra = breaks(os.path.join(ref_dir, 'breaks.dat'))
@@ -101,16 +103,20 @@ def main():
     ap.add_argument('--rtol', type=float, default=1e-10)
     ap.add_argument('--min-breaks', type=int, default=0)
     ap.add_argument('--restart', action='store_true')
+    ap.add_argument('--state-rtol', type=float, default=None,
+                    help='tolerance of the state.dat entries (default: rtol); sums over atoms '
+                         'that only thermo reads (kinetic energy, centre-of-mass velocity) '
+                         'depend on the decomposition at round-off even when every atom agrees')
     ap.add_argument('dirs', nargs='+')
     a = ap.parse_args()
     if a.restart:
         if len(a.dirs) != 3:
             ap.error('--restart needs WHOLE_DIR FIRST_DIR SECOND_DIR')
-        ok = compare(a.dirs[0], a.dirs[2], a.dirs[1], a.rtol, a.min_breaks)
+        ok = compare(a.dirs[0], a.dirs[2], a.dirs[1], a.rtol, a.min_breaks, a.state_rtol)
     else:
         ok = True
         for d in a.dirs[1:]:
-            ok &= compare(a.dirs[0], d, None, a.rtol, a.min_breaks)
+            ok &= compare(a.dirs[0], d, None, a.rtol, a.min_breaks, a.state_rtol)
     print(f'rtol {a.rtol:g}: ' + ('1 passed, 0 failed' if ok else '0 passed, 1 failed'))
     sys.exit(0 if ok else 1)
 
