@@ -12,6 +12,7 @@
 #include "compute.h"
 #include "force.h"
 #include "modify.h"
+#include "suffix.h"
 
 #include <gtest/gtest.h>
 
@@ -174,4 +175,91 @@ TEST(OMP, PerAtomVirialSteps)
                                           "compute ssum all reduce sum c_sa[1]",
                                           "thermo_style custom step c_p c_ssum"};
   expect_same(run(o, false, extra), run(o, true, extra), TOL);
+}
+
+// pair sph-dem/coupled/omp (issue 18), under hybrid/overlay with dem/latticebond/omp: fluid with
+// extrapolated (virtual) walls and a bonded DEM block in it, coupled DEM-type, the block pulled
+// apart until bonds break; serial and 2 threads give the same state to round-off and the same
+// breaks
+namespace {
+State run_coupled(const std::string &newton, bool omp, int &nbroken, std::string &substyle)
+{
+  Lammps L;
+  if (omp) L.cmds({"package omp 2", "suffix omp"});
+  const int nx = 12, ny = 12;
+  L.cmds({"units si",
+          "dimension 2",
+          "atom_style hybrid sphere 1 sph",
+          "atom_modify map array",
+          "boundary p f p",
+          "newton " + newton,
+          "comm_modify vel yes",
+          fmt::format("neighbor {} bin", 0.3 * DX),
+          "neigh_modify every 1 delay 0 check yes",
+          fmt::format("region box block 0 {} {} {} {} {}", nx * DX, -3 * DX, (ny + 3) * DX,
+                      -0.5 * DX, 0.5 * DX),
+          "create_box 3 box",
+          fmt::format("lattice sq {} origin 0.5 0.5 0", DX),
+          fmt::format("region fl block INF INF 0 {} INF INF units box", ny * DX),
+          fmt::format("region wl block INF INF 0 {} INF INF units box side out", ny * DX),
+          "create_atoms 1 region fl",
+          "create_atoms 2 region wl",
+          fmt::format("region blk block {} {} {} {} INF INF units box", 4 * DX, 8 * DX, 4 * DX,
+                      8 * DX),
+          "set region blk type 3",
+          "group fluid type 1",
+          "group wall type 2",
+          "group block type 3",
+          fmt::format("set group all diameter {}", DX),
+          fmt::format("set group all mass {}", 1000.0 * DX * DX),
+          "set group all sph/rho 1000.0",
+          "variable vx atom 0.01*y/0.0012+0.002*sin(62800.0*y)",
+          "velocity fluid set v_vx 0.0 0.0 units box",
+          "variable vb atom 200.0*(x-6e-4)",
+          "velocity block set v_vb 0.0 0.0 units box",
+          "pair_style hybrid/overlay sph-dem/coupled boundary adami wall dem/latticebond "
+          "damp_bonds yes breaklog none",
+          fmt::format("pair_coeff 1 1 sph-dem/coupled 1000.0 1.0 2.0e-3 {}", DX),
+          fmt::format("pair_coeff 2 2 sph-dem/coupled 1000.0 1.0 2.0e-3 {} virtual", DX),
+          "pair_coeff 1 2 sph-dem/coupled sph",
+          "pair_coeff 1 3 sph-dem/coupled dem 1.0e4 damp 1.0e-3",
+          "pair_coeff 3 3 dem/latticebond 1.0e4 1.0e-4 zeta 0.3",
+          "pair_coeff 2 3 none",
+          "fix flow fluid sph/predcorr check none",
+          "fix dem block nve",
+          "timestep 2.0e-7",
+          "compute p all pressure NULL virial",
+          "compute cb all pair dem/latticebond",
+          "thermo_style custom step c_p c_cb[2]",
+          "thermo 10",
+          "run 40"});
+  State s;
+  // the sub-style hybrid/overlay made: the /omp variant with the suffix
+  auto *p = L.lmp->force->pair_match("^sph-dem/coupled", 0);
+  substyle = !p                                   ? "none"
+      : (p->suffix_flag & LAMMPS_NS::Suffix::OMP) ? "sph-dem/coupled/omp"
+                                                  : "sph-dem/coupled";
+  auto *atom = L.atom();
+  for (int i = 0; i < atom->nlocal; i++)
+    s.a[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->v[i][0],
+                         atom->v[i][1], atom->v[i][2], atom->rho[i]};
+  s.pressure = L.eval("c_p");
+  nbroken = (int) L.eval("c_cb[2]");
+  return s;
+}
+}    // namespace
+
+TEST(OMP, CoupledDEMTypeAndBreaks)
+{
+  for (const char *newton : {"on", "off"}) {
+    int bser = 0, bthr = 0;
+    std::string sser, sthr;
+    const State ref = run_coupled(newton, false, bser, sser);
+    const State thr = run_coupled(newton, true, bthr, sthr);
+    EXPECT_EQ(sser, "sph-dem/coupled");
+    EXPECT_EQ(sthr, "sph-dem/coupled/omp");
+    expect_same(ref, thr, TOL);
+    EXPECT_GT(bser, 0) << "the test needs broken bonds";
+    EXPECT_EQ(bser, bthr) << newton;
+  }
 }

@@ -10,7 +10,8 @@ set(SPHDEM_STYLE_SOURCES
   fix_stability_guard.cpp)
 # /omp variants (LAMMPS OPENMP package conventions), when LAMMPS has the OPENMP package; our
 # pinned LAMMPS build always does (cmake/SPHDEMLammps.cmake)
-set(SPHDEM_OMP_SOURCES pair_sph_quintic_viscous_omp.cpp pair_dem_latticebond_omp.cpp)
+set(SPHDEM_OMP_SOURCES pair_sph_quintic_viscous_omp.cpp pair_sph_dem_coupled_omp.cpp
+                       pair_dem_latticebond_omp.cpp)
 option(SPHDEM_OMP "Build the /omp variants of the SPHDEM styles (needs LAMMPS with OPENMP)" ON)
 if(SPHDEM_OMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)

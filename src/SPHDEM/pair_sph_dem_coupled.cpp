@@ -19,6 +19,7 @@
 #include "neighbor.h"
 
 #include "physics/sphdem_dem_bond.h"
+#include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
 
 #include <cstring>
@@ -29,8 +30,8 @@ using SPHDEM::DEMBondLaw;
 PairSPHDEMCoupled::PairSPHDEMCoupled(LAMMPS *lmp) :
     PairSPHQuinticViscous(lmp), pmode(nullptr), kc(nullptr), dampc(nullptr), dampstyle(nullptr),
     nsph_alloc(0), ndem_alloc(0), nilist(0), sph_num(nullptr), dem_num(nullptr), sph_first(nullptr),
-    dem_first(nullptr), sph_pairs(nullptr), dem_pairs(nullptr), dem_inum(0), dem_ilist(nullptr),
-    last_build(-1), mbuf(nullptr), mbuf_n(0)
+    dem_first(nullptr), sph_pairs(nullptr), dem_pairs(nullptr), dem_inum(0), any_dem(false),
+    dem_ilist(nullptr), last_build(-1), mbuf(nullptr), mbuf_n(0)
 {
 }
 
@@ -180,7 +181,7 @@ void PairSPHDEMCoupled::coeff(int narg, char **arg)
 
 void PairSPHDEMCoupled::init_style()
 {
-  bool any_dem = false;
+  any_dem = false;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j] && pmode[i][j] == MODE_DEM) any_dem = true;
@@ -308,26 +309,30 @@ void PairSPHDEMCoupled::select_pairs()
   pmass = mbuf;
 }
 
-void PairSPHDEMCoupled::compute(int eflag, int vflag)
+/* ----------------------------------------------------------------------
+   the passes of the SPH style, then the DEM-type contacts over the filtered pair list
+------------------------------------------------------------------------- */
+
+void PairSPHDEMCoupled::build_passes()
 {
-  PairSPHQuinticViscous::compute(eflag, vflag);
-  if (dem_inum == 0) return;
-  const int mode = pair_order();
-  if (evflag) {
-    if (mode == SPHDEM::FULL_OWN)
-      contact_pass<1, SPHDEM::FULL_OWN>();
-    else if (mode)
-      contact_pass<1, 1>();
-    else
-      contact_pass<1, 0>();
-  } else {
-    if (mode == SPHDEM::FULL_OWN)
-      contact_pass<0, SPHDEM::FULL_OWN>();
-    else if (mode)
-      contact_pass<0, 1>();
-    else
-      contact_pass<0, 0>();
-  }
+  PairSPHQuinticViscous::build_passes();
+  passes.push_back({RANGE_COUNT, ACC_FORCE,
+                    [this](int from, int to, const PassTarget &t) {
+                      contact_range(from, to, t.f);
+                    },
+                    nullptr,
+                    [this]() {
+                      return dem_inum;
+                    }});
+}
+
+void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **f)
+{
+  SPHDEM::dispatch(
+      [&](auto EV, auto NP) {
+        contact_pass<EV(), NP()>(iifrom, iito, f);
+      },
+      SPHDEM::Values<0, 1>{}, pass_evflag, SPHDEM::Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
 }
 
 /* ----------------------------------------------------------------------
@@ -335,16 +340,16 @@ void PairSPHDEMCoupled::compute(int eflag, int vflag)
    particle (its atom radius is its contact radius) and a DEM particle
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR> void PairSPHDEMCoupled::contact_pass()
+template <int EVFLAG, int NEWTON_PAIR>
+void PairSPHDEMCoupled::contact_pass(int iifrom, int iito, double **f)
 {
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   double *radius = atom->radius;
   double *rmass = atom->rmass;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  for (int ii = 0; ii < dem_inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = dem_ilist[ii];
     const int itype = type[i];
     const int *jlist = dem_first[i];

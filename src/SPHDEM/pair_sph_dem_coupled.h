@@ -26,7 +26,6 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
 
   PairSPHDEMCoupled(class LAMMPS *);
   ~PairSPHDEMCoupled() override;
-  void compute(int, int) override;
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
@@ -46,6 +45,7 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   int *sph_num, *dem_num, **sph_first, **dem_first;
   int *sph_pairs, *dem_pairs;
   int dem_inum;
+  bool any_dem;    // some type pair has DEM-type coupling
   int *dem_ilist;
   bigint last_build;
   double *mbuf;    // per-atom SPH masses, when a type overrides them
@@ -54,7 +54,11 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   void allocate_coupled();
   void select_pairs() override;
   void filter_lists();
-  template <int EVFLAG, int NEWTON_PAIR> void contact_pass();
+  void build_passes() override;
+  bool has_energy() const override { return any_dem; }
+  // the DEM-type contacts of the filtered list entries [iifrom, iito) of dem_ilist, into f
+  void contact_range(int iifrom, int iito, double **f);
+  template <int EVFLAG, int NEWTON_PAIR> void contact_pass(int iifrom, int iito, double **f);
 };
 
 }    // namespace LAMMPS_NS

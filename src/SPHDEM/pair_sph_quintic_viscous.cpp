@@ -23,6 +23,7 @@
 
 #include "physics/sphdem_boundary_adami.h"
 #include "physics/sphdem_sph_stress.h"
+#include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
 
 #include <cmath>
@@ -31,6 +32,7 @@
 using namespace LAMMPS_NS;
 using SPHDEM::QuinticKernel;
 using SPHDEM::SymTensor;
+using SPHDEM::Values;
 
 namespace {
 enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
@@ -333,6 +335,7 @@ void PairSPHQuinticViscous::init_style()
   // some styles and walls with reproducible yes, others not (pair dem/latticebond checks it
   // where it is in the run)
   if (!PairDEMLatticeBond::find(lmp)) PairDEMLatticeBond::check_reproducible(lmp);
+  build_passes();
 }
 
 int PairSPHQuinticViscous::pair_order() const
@@ -426,8 +429,8 @@ void PairSPHQuinticViscous::select_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   the step: [boundary sums], [strain rate], stress, momentum and continuity, [repulsion]. The
-   OpenMP variant runs the same passes on thread ranges (pair_sph_quintic_viscous_omp.cpp).
+   the step: the passes of build_passes(), here one after the other over their whole ranges;
+   the OpenMP variants run the same list on threads (pair_sph_threaded.h)
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::compute(int eflag, int vflag)
@@ -435,31 +438,125 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   grow_peratom();
   select_pairs();
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int inum = lv.inum;
-
-  if (bnd_mode == BND_ADAMI) {
-    pressure_range(0, nall);
-    if (nall > 0) memset(bsum[0], 0, sizeof(double) * (size_t) nall * nsum_boundary());
-    boundary_range(0, inum, bsum[0]);
-    boundary_comm_reverse();
-    boundary_extrapolate(0, nlocal);
-    boundary_comm_forward();
-  }
-  const double *const *vel = sum_velocities();
-  if (full_viscosity()) {
-    volume_range(0, nall);
-    pair_cache_setup();
-    if (nall > 0) memset(gradv[0], 0, sizeof(double) * (size_t) nall * ngrad);
-    strain_rate_range(vel, 0, inum, gradv[0]);
-    strain_rate_comm();
-  }
-  stress_range(0, nall);
-  eval_range(evflag, vel, 0, inum, atom->f, atom->drho);
-  if (rep_groupbit) repulsion_range(evflag, 0, inum, atom->f);
-
+  pass_evflag = evflag;
+  run_passes();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairSPHQuinticViscous::run_passes()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (const auto &p : passes) {
+    PassTarget t = {nullptr, atom->f, atom->drho, nullptr};
+    int ncol = 0;
+    double **a = pass_array(p, ncol);
+    if (a) {
+      t.acc = a[0];
+      if (nall > 0) memset(a[0], 0, sizeof(double) * (size_t) nall * ncol);
+    }
+    p.body(0, pass_size(p), t);
+    if (p.after) p.after();
+  }
+}
+
+int PairSPHQuinticViscous::pass_size(const Pass &p) const
+{
+  switch (p.range) {
+    case RANGE_NALL:
+      return atom->nlocal + atom->nghost;
+    case RANGE_NLOCAL:
+      return atom->nlocal;
+    case RANGE_LIST:
+      return lv.inum;
+    case RANGE_COUNT:
+      return p.count();
+    default:
+      return 0;
+  }
+}
+
+double **PairSPHQuinticViscous::pass_array(const Pass &p, int &ncol) const
+{
+  if (p.acc == ACC_BSUM) {
+    ncol = nsum_boundary();
+    return bsum;
+  }
+  if (p.acc == ACC_GRADV) {
+    ncol = ngrad;
+    return gradv;
+  }
+  ncol = 0;
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   [boundary sums (adami): pressures, Shepard sums, extrapolation], [strain rate (full
+   viscosity): volumes, pair cache, velocity gradient], stress, momentum and continuity,
+   [repulsion]; only the passes the options need
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::build_passes()
+{
+  passes.clear();
+  if (bnd_mode == BND_ADAMI) {
+    passes.push_back({RANGE_NALL, ACC_NONE,
+                      [this](int from, int to, const PassTarget &) {
+                        pressure_range(from, to);
+                      },
+                      nullptr, nullptr});
+    passes.push_back({RANGE_LIST, ACC_BSUM,
+                      [this](int from, int to, const PassTarget &t) {
+                        boundary_range(from, to, t.acc);
+                      },
+                      [this]() {
+                        boundary_comm_reverse();
+                      },
+                      nullptr});
+    passes.push_back({RANGE_NLOCAL, ACC_NONE,
+                      [this](int from, int to, const PassTarget &) {
+                        boundary_extrapolate(from, to);
+                      },
+                      [this]() {
+                        boundary_comm_forward();
+                      },
+                      nullptr});
+  }
+  if (full_viscosity()) {
+    passes.push_back({RANGE_NALL, ACC_NONE,
+                      [this](int from, int to, const PassTarget &) {
+                        volume_range(from, to);
+                      },
+                      nullptr, nullptr});
+    passes.push_back({RANGE_ONCE, ACC_NONE,
+                      [this](int, int, const PassTarget &) {
+                        pair_cache_setup();
+                      },
+                      nullptr, nullptr});
+    passes.push_back({RANGE_LIST, ACC_GRADV,
+                      [this](int from, int to, const PassTarget &t) {
+                        strain_rate_range(sum_velocities(), from, to, t.acc);
+                      },
+                      [this]() {
+                        strain_rate_comm();
+                      },
+                      nullptr});
+  }
+  passes.push_back({RANGE_NALL, ACC_NONE,
+                    [this](int from, int to, const PassTarget &) {
+                      stress_range(from, to);
+                    },
+                    nullptr, nullptr});
+  passes.push_back({RANGE_LIST, ACC_FORCE,
+                    [this](int from, int to, const PassTarget &t) {
+                      eval_range(pass_evflag, sum_velocities(), from, to, t.f, t.drho);
+                    },
+                    nullptr, nullptr});
+  if (rep_groupbit)
+    passes.push_back({RANGE_LIST, ACC_FORCE,
+                      [this](int from, int to, const PassTarget &t) {
+                        repulsion_range(pass_evflag, from, to, t.f);
+                      },
+                      nullptr, nullptr});
 }
 
 const double *const *PairSPHQuinticViscous::sum_velocities() const
@@ -479,107 +576,50 @@ int PairSPHQuinticViscous::nsum_boundary() const
 
 void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, double **f)
 {
-  const int mode = pair_order();
-  if (evflag_) {
-    if (mode == SPHDEM::FULL_OWN)
-      repulsion_loop<1, SPHDEM::FULL_OWN>(iifrom, iito, f);
-    else if (mode)
-      repulsion_loop<1, 1>(iifrom, iito, f);
-    else
-      repulsion_loop<1, 0>(iifrom, iito, f);
-  } else {
-    if (mode == SPHDEM::FULL_OWN)
-      repulsion_loop<0, SPHDEM::FULL_OWN>(iifrom, iito, f);
-    else if (mode)
-      repulsion_loop<0, 1>(iifrom, iito, f);
-    else
-      repulsion_loop<0, 0>(iifrom, iito, f);
-  }
+  SPHDEM::dispatch(
+      [&](auto EV, auto NP) {
+        repulsion_loop<EV(), NP()>(iifrom, iito, f);
+      },
+      Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
 }
 
 void PairSPHQuinticViscous::boundary_range(int iifrom, int iito, double *B)
 {
-  const int mode = pair_order();
-  if (mode == SPHDEM::FULL_OWN)
-    boundary_loop<SPHDEM::FULL_OWN>(iifrom, iito, B);
-  else if (mode)
-    boundary_loop<1>(iifrom, iito, B);
-  else
-    boundary_loop<0>(iifrom, iito, B);
+  SPHDEM::dispatch(
+      [&](auto NP) {
+        boundary_loop<NP()>(iifrom, iito, B);
+      },
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
 }
 
 void PairSPHQuinticViscous::strain_rate_range(const double *const *v, int iifrom, int iito,
                                               double *G)
 {
-  const int mode = pair_order();
-  if (dim == 2) {
-    if (mode == SPHDEM::FULL_OWN)
-      strain_rate_loop<SPHDEM::FULL_OWN, 2>(v, iifrom, iito, G);
-    else if (mode)
-      strain_rate_loop<1, 2>(v, iifrom, iito, G);
-    else
-      strain_rate_loop<0, 2>(v, iifrom, iito, G);
-  } else {
-    if (mode == SPHDEM::FULL_OWN)
-      strain_rate_loop<SPHDEM::FULL_OWN, 3>(v, iifrom, iito, G);
-    else if (mode)
-      strain_rate_loop<1, 3>(v, iifrom, iito, G);
-    else
-      strain_rate_loop<0, 3>(v, iifrom, iito, G);
-  }
+  SPHDEM::dispatch(
+      [&](auto NP, auto D) {
+        strain_rate_loop<NP(), D()>(v, iifrom, iito, G);
+      },
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<2, 3>{}, dim);
 }
 
 void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
 {
-  if (dim == 2)
-    stress_loop<2>(ifrom, ito);
-  else
-    stress_loop<3>(ifrom, ito);
+  SPHDEM::dispatch(
+      [&](auto D) {
+        stress_loop<D()>(ifrom, ito);
+      },
+      Values<2, 3>{}, dim);
 }
 
 void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int iifrom, int iito,
                                        double **f, double *drho)
 {
-  const int mode = pair_order();
-#define SPHDEM_EVAL(V, D)                                        \
-  if (evflag_) {                                                 \
-    if (mode == SPHDEM::FULL_OWN)                                \
-      eval<1, SPHDEM::FULL_OWN, V, D>(v, iifrom, iito, f, drho); \
-    else if (mode)                                               \
-      eval<1, 1, V, D>(v, iifrom, iito, f, drho);                \
-    else                                                         \
-      eval<1, 0, V, D>(v, iifrom, iito, f, drho);                \
-  } else {                                                       \
-    if (mode == SPHDEM::FULL_OWN)                                \
-      eval<0, SPHDEM::FULL_OWN, V, D>(v, iifrom, iito, f, drho); \
-    else if (mode)                                               \
-      eval<0, 1, V, D>(v, iifrom, iito, f, drho);                \
-    else                                                         \
-      eval<0, 0, V, D>(v, iifrom, iito, f, drho);                \
-  }
-
-  if (dim == 2) {
-    if (visc_mode == VISC_FULL_STAB) {
-      SPHDEM_EVAL(VISC_FULL_STAB, 2)
-    } else if (visc_mode == VISC_FULL) {
-      SPHDEM_EVAL(VISC_FULL, 2)
-    } else if (visc_mode == VISC_MORRIS) {
-      SPHDEM_EVAL(VISC_MORRIS, 2)
-    } else {
-      SPHDEM_EVAL(VISC_NONE, 2)
-    }
-  } else {
-    if (visc_mode == VISC_FULL_STAB) {
-      SPHDEM_EVAL(VISC_FULL_STAB, 3)
-    } else if (visc_mode == VISC_FULL) {
-      SPHDEM_EVAL(VISC_FULL, 3)
-    } else if (visc_mode == VISC_MORRIS) {
-      SPHDEM_EVAL(VISC_MORRIS, 3)
-    } else {
-      SPHDEM_EVAL(VISC_NONE, 3)
-    }
-  }
-#undef SPHDEM_EVAL
+  SPHDEM::dispatch(
+      [&](auto EV, auto NP, auto V, auto D) {
+        eval<EV(), NP(), V(), D()>(v, iifrom, iito, f, drho);
+      },
+      Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(),
+      Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB>{}, visc_mode, Values<2, 3>{}, dim);
 }
 
 /* ----------------------------------------------------------------------

@@ -13,19 +13,15 @@ PairStyle(sph/quintic/viscous/omp,PairSPHQuinticViscousOMP);
 #define LMP_PAIR_SPH_QUINTIC_VISCOUS_OMP_H
 
 #include "pair_sph_quintic_viscous.h"
-#include "thr_omp.h"
+#include "pair_sph_threaded.h"
 
 namespace LAMMPS_NS {
 
-// OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp). The passes are the
-// base class's, run on per-thread atom ranges with per-thread accumulators.
-class PairSPHQuinticViscousOMP : public PairSPHQuinticViscous, public ThrOMP {
+// OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp): the base style's
+// passes on threads (pair_sph_threaded.h)
+class PairSPHQuinticViscousOMP : public PairSPHThreaded<PairSPHQuinticViscous> {
  public:
   PairSPHQuinticViscousOMP(class LAMMPS *);
-
-  void compute(int, int) override;
-  void init_style() override;
-  double memory_usage() override;
 };
 
 }    // namespace LAMMPS_NS

@@ -16,6 +16,7 @@
 #include "pair_sph_quintic_viscous.h"
 #if defined(SPHDEM_OMP)
 #include "pair_dem_latticebond_omp.h"
+#include "pair_sph_dem_coupled_omp.h"
 #include "pair_sph_quintic_viscous_omp.h"
 #endif
 
@@ -40,6 +41,12 @@ Pair *sph_dem_coupled_creator(LAMMPS *lmp)
 {
   return new PairSPHDEMCoupled(lmp);
 }
+#if defined(SPHDEM_OMP)
+Pair *sph_dem_coupled_omp_creator(LAMMPS *lmp)
+{
+  return new PairSPHDEMCoupledOMP(lmp);
+}
+#endif
 Pair *dem_latticebond_creator(LAMMPS *lmp)
 {
   return new PairDEMLatticeBond(lmp);
@@ -111,6 +118,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "SPHDEM SPH plus SPH-DEM coupling, SPH or DEM type per type pair (KAU13 sec. 2.3)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_dem_coupled_creator;
   (*register_plugin)(&plugin, lmp);
+
+#if defined(SPHDEM_OMP)
+  plugin.style = "pair";
+  plugin.name = "sph-dem/coupled/omp";
+  plugin.info = "SPHDEM sph-dem/coupled on OpenMP threads (package omp, -sf omp)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &sph_dem_coupled_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "fix";
   plugin.name = "wall/dem";
