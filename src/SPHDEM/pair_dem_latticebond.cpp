@@ -34,6 +34,7 @@
 
 #include "physics/sphdem_dem_bond.h"
 #include "physics/sphdem_predcorr.h"
+#include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
 
 #include <algorithm>
@@ -58,8 +59,8 @@ struct dbl3 {
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16), ordered(0),
     fplog(nullptr), local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr),
-    dampc(nullptr), dampstyle(nullptr), bondable(nullptr), khalf(nullptr), store(nullptr),
-    listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
+    dampc(nullptr), dampstyle(nullptr), bondable(nullptr), khalf(nullptr), damp_form(0),
+    store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -106,6 +107,9 @@ void PairDEMLatticeBond::allocate()
       bondable[i][j] = 1;
     }
   maxrad.assign(n, 0.0);
+  ccoeff.assign((size_t) n * n, SPHDEM::ContactCoeff());
+  ccrow.resize(n);
+  for (int i = 0; i < n; i++) ccrow[i] = ccoeff.data() + (size_t) i * n;
 }
 
 /* ----------------------------------------------------------------------
@@ -257,14 +261,15 @@ void PairDEMLatticeBond::coeff(int narg, char **arg)
   while (iarg < narg) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, std::string("pair_coeff dem/latticebond ") + arg[iarg], error);
-    if (strcmp(arg[iarg], "damp") == 0 || strcmp(arg[iarg], "zeta") == 0) {
+    const int dkw = SPHDEM::damping_keyword(arg[iarg]);
+    if (dkw >= 0) {
       if (damparg)
         error->all(FLERR, iarg,
                    "Pair_coeff dem/latticebond: give one damping keyword, 'damp A' or 'zeta "
                    "z'; got two: {} {} and {} {}",
                    arg[damparg], arg[damparg + 1], arg[iarg], arg[iarg + 1]);
       damparg = iarg;
-      dstyle = (arg[iarg][0] == 'd') ? DAMP_ESYS : DAMP_RATIO;
+      dstyle = dkw;
       dval = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (dval < 0.0)
         error->all(FLERR, iarg + 1, "Pair_coeff dem/latticebond: {} must be >= 0, got {}",
@@ -316,18 +321,27 @@ void PairDEMLatticeBond::init_style()
 
   find_local_fix();
 
+  // the dashpot form the loops are compiled for: the one every type pair of this style has
+  // (DAMP_NONE if none is damped), else DAMP_MIXED (the form read per pair)
+  damp_form = -1;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j]) continue;
+      if (damp_form < 0)
+        damp_form = dampstyle[i][j];
+      else if (damp_form != dampstyle[i][j])
+        damp_form = SPHDEM::DAMP_MIXED;
+    }
+  if (damp_form < 0) damp_form = DAMP_NONE;
+  build_passes();
+
   // every atom of a type this style handles needs a radius
   check_particles();
   // reproducible yes on some of the run's styles and walls only
   check_reproducible(lmp);
 
   // largest radius per type, for the cutoffs
-  const int n = atom->ntypes + 1;
-  std::vector<double> onerad(n, 0.0);
-  for (int i = 0; i < atom->nlocal; i++)
-    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
-  maxrad.assign(n, 0.0);
-  MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
+  max_radius_per_type(lmp, maxrad);
 
   // reproducible yes: contacts from a full list sorted by partner ID, every bond and contact
   // computed by both its atoms, each taking its own force (sphdem_pair_order.h)
@@ -349,6 +363,17 @@ void PairDEMLatticeBond::init_style()
           "(x y z: bond midpoint)\n",
           fplog);
   }
+}
+
+void PairDEMLatticeBond::max_radius_per_type(LAMMPS *lmp, std::vector<double> &maxrad)
+{
+  const int n = lmp->atom->ntypes + 1;
+  std::vector<double> onerad(n, 0.0);
+  if (lmp->atom->radius_flag)
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      onerad[lmp->atom->type[i]] = MAX(onerad[lmp->atom->type[i]], lmp->atom->radius[i]);
+  maxrad.assign(n, 0.0);
+  MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, lmp->world);
 }
 
 PairDEMLatticeBond *PairDEMLatticeBond::find(LAMMPS *lmp)
@@ -430,6 +455,7 @@ double PairDEMLatticeBond::init_one(int i, int j)
   dampstyle[j][i] = dampstyle[i][j];
   bondable[j][i] = bondable[i][j];
   khalf[i][j] = khalf[j][i] = DEMBondLaw::khalf(kstiff[i][j]);
+  ccrow[i][j] = ccrow[j][i] = {khalf[i][j], dampstyle[i][j], dampc[i][j]};
   // ghosts must hold every bonded partner: the longest unbroken bond is (1 + eps_b) r0
   return (maxrad[i] + maxrad[j]) * (1.0 + MAX(epsb[i][j], tol));
 }
@@ -695,7 +721,7 @@ void PairDEMLatticeBond::map_partners()
       const bool bonded = store->find(i, tag[j]) >= 0;
       const bool damp = dampstyle[itype][type[j]] != DAMP_NONE && !(bonded && damp_bonds);
       if (bonded && !damp) continue;
-      cneigh.push_back(bonded ? (j | CONTACT_BONDED) : j);
+      cneigh.push_back(bonded ? (j | SPHDEM::CONTACT_BONDED) : j);
     }
   }
   cfirst[inum] = (int) cneigh.size();
@@ -726,36 +752,82 @@ void PairDEMLatticeBond::set_pvector()
 }
 
 /* ----------------------------------------------------------------------
-   the bond breaks of this step, then the bond forces, then the contacts. With newton on,
-   every bond this rank computes is one whose break it decides (the lower-ID atom's), so the
-   decision and the force share one pass: a bond that breaks adds no force, and its partner's
-   side (on any rank) skips it anyway. With newton off, a bond to a ghost is also computed by
-   the higher-ID atom's owner, which has to know the decision first: a decision pass, the
-   exchange, then the force pass. Either way the forces are summed in the order of the lists.
+   the bond breaks of this step, then the bond forces, then the contacts. With newton on (and a
+   half list), every bond this rank computes is one whose break it decides (the lower-ID
+   atom's), so the decision and the force share one pass: a bond that breaks adds no force, and
+   its partner's side (on any rank) skips it anyway. With newton off (or reproducible yes), a
+   bond to a ghost is also computed by the higher-ID atom's owner, which has to know the
+   decision first: a decision pass, the exchange, then the force pass. Either way the forces are
+   summed in the order of the lists. The passes are those of build_passes(), run here one after
+   the other; the /omp variant runs them on threads (sphdem_threaded.h).
 ------------------------------------------------------------------------- */
 
 void PairDEMLatticeBond::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  map_if_stale();
-  double **f = atom->f;
-  breaks.clear();
-  if (one_pass()) {
-    bond_pass(PASS_DECIDE | PASS_FORCE, 0, (int) bonds.size(), f, nullptr, breaks);
-    if (exchange_breaks()) map_partners();
-  } else {
-    bond_pass(PASS_DECIDE, 0, (int) bonds.size(), f, nullptr, breaks);
-    if (exchange_breaks()) map_partners();
-    bond_pass(PASS_FORCE, 0, (int) bonds.size(), f, nullptr, breaks);
-  }
-  contact_pass(0, list->inum, f, nullptr);
+  prepare_step(1);
+  pass_evflag = evflag;
+  run_passes(atom->nlocal + atom->nghost, atom->f, nullptr);
   if (vflag_fdotr) virial_fdotr_compute();
+  finish_step();
+}
+
+void PairDEMLatticeBond::build_passes()
+{
+  using T = const PassTarget &;
+  const bool onepass = one_pass();
+  const auto nbonds = [this]() {
+    return (int) bonds.size();
+  };
+  passes.clear();
+  passes.push_back({RANGE_COUNT, onepass ? ACC_FORCE : ACC_NONE,
+                    [this, onepass](int a, int b, T t) {
+                      bond_pass(onepass ? PASS_DECIDE | PASS_FORCE : PASS_DECIDE, a, b, t.f, t.thr,
+                                thrbreaks[t.tid]);
+                    },
+                    nullptr, nbonds});
+  passes.push_back({RANGE_ONCE, ACC_NONE, [this](int, int, T) {
+                      join_breaks();
+                      if (exchange_breaks()) map_partners();
+                    }});
+  if (!onepass)
+    passes.push_back({RANGE_COUNT, ACC_FORCE,
+                      [this](int a, int b, T t) {
+                        bond_pass(PASS_FORCE, a, b, t.f, t.thr, thrbreaks[t.tid]);
+                      },
+                      nullptr, nbonds});
+  passes.push_back({RANGE_LIST, ACC_FORCE, [this](int a, int b, T t) {
+                      contact_pass(a, b, t.f, t.thr);
+                    }});
+}
+
+void PairDEMLatticeBond::prepare_step(int nthreads)
+{
+  map_if_stale();
+  thrbreaks.resize(MAX(nthreads, 1));
+  for (auto &b : thrbreaks) b.clear();
+}
+
+void PairDEMLatticeBond::finish_step()
+{
   set_pvector();
 }
 
-/* ----------------------------------------------------------------------
-   the template ladders of the passes
-------------------------------------------------------------------------- */
+int PairDEMLatticeBond::pass_size(const Pass &p) const
+{
+  if (p.range == RANGE_LIST) return list->inum;
+  if (p.range == RANGE_COUNT) return p.count();
+  return 0;
+}
+
+void PairDEMLatticeBond::join_breaks()
+{
+  breaks.clear();
+  for (const auto &b : thrbreaks) {
+    breaks.rec.insert(breaks.rec.end(), b.rec.begin(), b.rec.end());
+    breaks.owner.insert(breaks.owner.end(), b.owner.begin(), b.owner.end());
+  }
+}
 
 bool PairDEMLatticeBond::one_pass() const
 {
@@ -767,79 +839,82 @@ int PairDEMLatticeBond::pair_order() const
   return ordered ? SPHDEM::FULL_OWN : force->newton_pair;
 }
 
+/* ----------------------------------------------------------------------
+   the loops of the passes, dispatched once per call on the tallies, the list mode, the dashpot
+   form and the pass (SPHDEM::dispatch), so that they carry no option branch
+------------------------------------------------------------------------- */
+
 void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrData *thr,
                                    BreakList &brk)
 {
+  using SPHDEM::Values;
   const int order = pair_order();
-#define SPHDEM_BONDS(EV, E)                                           \
-  if (order == SPHDEM::FULL_OWN)                                      \
-    eval_bonds<EV, E, SPHDEM::FULL_OWN>(mode, from, to, f, thr, brk); \
-  else if (order)                                                     \
-    eval_bonds<EV, E, 1>(mode, from, to, f, thr, brk);                \
-  else                                                                \
-    eval_bonds<EV, E, 0>(mode, from, to, f, thr, brk);
-  if (evflag) {
-    if (eflag_either) {
-      SPHDEM_BONDS(1, 1)
-    } else {
-      SPHDEM_BONDS(1, 0)
-    }
-  } else {
-    SPHDEM_BONDS(0, 0)
-  }
-#undef SPHDEM_BONDS
-}
-
-template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
-void PairDEMLatticeBond::eval_bonds(int mode, int from, int to, double **f, ThrData *thr,
-                                    BreakList &brk)
-{
-  if constexpr (NEWTON_PAIR == 1) {
+  const int form = damp_bonds ? damp_form : (int) DEMBondLaw::DAMP_NONE;
+  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
+                DM = SPHDEM::DAMP_MIXED;
+  if (order == 1) {
     // decisions and forces in one pass
-    if (damp_bonds)
-      bond_loop<EVFLAG, EFLAG, 1, 1, 1, 1>(from, to, f, thr, brk);
-    else
-      bond_loop<EVFLAG, EFLAG, 1, 0, 1, 1>(from, to, f, thr, brk);
-  } else {
-    // newton off, or reproducible yes (every bond end its own force): first the decisions
-    if (mode & PASS_DECIDE) bond_loop<0, 0, NEWTON_PAIR, 0, 1, 0>(from, to, f, thr, brk);
-    if (mode & PASS_FORCE) {
-      if (damp_bonds)
-        bond_loop<EVFLAG, EFLAG, NEWTON_PAIR, 1, 0, 1>(from, to, f, thr, brk);
-      else
-        bond_loop<EVFLAG, EFLAG, NEWTON_PAIR, 0, 0, 1>(from, to, f, thr, brk);
-    }
+    SPHDEM::dispatch(
+        [&](auto EV, auto E, auto D) {
+          bond_loop<EV(), E(), 1, D(), 1, 1>(from, to, f, thr, brk);
+        },
+        Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
+        Values<DN, DE, DR, DM>{}, form);
+    return;
   }
+  // newton off, or reproducible yes (every bond end its own force): first the decisions
+  if (mode & PASS_DECIDE)
+    SPHDEM::dispatch(
+        [&](auto NP) {
+          bond_loop<0, 0, NP(), DN, 1, 0>(from, to, f, thr, brk);
+        },
+        Values<0, SPHDEM::FULL_OWN>{}, order);
+  if (mode & PASS_FORCE)
+    SPHDEM::dispatch(
+        [&](auto EV, auto E, auto NP, auto D) {
+          bond_loop<EV(), E(), NP(), D(), 0, 1>(from, to, f, thr, brk);
+        },
+        Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
+        Values<0, SPHDEM::FULL_OWN>{}, order, Values<DN, DE, DR, DM>{}, form);
 }
 
-void PairDEMLatticeBond::contact_pass(int iifrom, int iito, double **f, ThrData *thr)
+// the contacts of the list entries [iifrom, iito) (the one contact loop of the package,
+// sphdem_dem_contact.h), over the candidates of map_partners
+void PairDEMLatticeBond::contact_pass(int iifrom, int iito, double **fthr, ThrData *thr)
 {
-  const int order = pair_order();
-#define SPHDEM_CONTACTS(EV, E)                                   \
-  if (order == SPHDEM::FULL_OWN)                                 \
-    contact_loop<EV, E, SPHDEM::FULL_OWN>(iifrom, iito, f, thr); \
-  else if (order)                                                \
-    contact_loop<EV, E, 1>(iifrom, iito, f, thr);                \
-  else                                                           \
-    contact_loop<EV, E, 0>(iifrom, iito, f, thr);
-  if (evflag) {
-    if (eflag_either) {
-      SPHDEM_CONTACTS(1, 1)
-    } else {
-      SPHDEM_CONTACTS(1, 0)
-    }
-  } else {
-    SPHDEM_CONTACTS(0, 0)
-  }
-#undef SPHDEM_CONTACTS
+  using SPHDEM::Values;
+  const SPHDEM::ContactList cl = {list->ilist, cfirst.data(), cneigh.data()};
+  const auto *const x = (const dbl3 *) atom->x[0];
+  const auto *const v = (const dbl3 *) atom->v[0];
+  auto *const f = (dbl3 *) fthr[0];
+  const int nlocal = atom->nlocal;
+  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
+                DM = SPHDEM::DAMP_MIXED;
+  SPHDEM::dispatch(
+      [&](auto EV, auto E, auto NP, auto D) {
+        constexpr int how = NP();
+        SPHDEM::contact_range<EV(), E(), NP(), D()>(
+            iifrom, iito, cl, x, v, f, atom->radius, atom->rmass, atom->type, nlocal, ccrow.data(),
+            NEIGHMASK,
+            [&](int i, int j, double e, double fx, double fy, double fz, double dx, double dy,
+                double dz) {
+              if (thr)
+                tally_thr(thr, i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
+              else
+                tally(i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
+            });
+      },
+      Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<DN, DE, DR, DM>{}, damp_form);
 }
 
 /* ----------------------------------------------------------------------
    bonds from .. to-1 of the bond list: DECIDE records the breaks this rank decides (brk),
-   FORCE applies the forces of the intact bonds to f; DAMPB: damp_bonds yes
+   FORCE applies the forces of the intact bonds to f; DAMP: the dashpot form of damped bonds
+   (damp_bonds yes), DAMP_NONE without
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMPB, int DECIDE, int FORCE>
+template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMP, int DECIDE, int FORCE>
 void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr, BreakList &brk)
 {
   const auto *const x = (const dbl3 *) atom->x[0];
@@ -851,6 +926,7 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
   const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double *const *const kh = khalf;
+  const SPHDEM::ContactCoeff *const *const cc = ccrow.data();
   const BondRef *const bl = bonds.data();
 
   for (int n = from; n < to; n++) {
@@ -875,11 +951,12 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
     const double kij = DEMBondLaw::kij_half(kh[itype][jtype], radius[i] + radius[j]);
     const double fpair = DEMBondLaw::bond_fpair(kij, r, bd.r0);
     double F[3] = {fpair * delx, fpair * dely, fpair * delz};
-    if (DAMPB) {
+    if constexpr (DAMP != DEMBondLaw::DAMP_NONE) {
+      const SPHDEM::ContactCoeff &p = cc[itype][jtype];
       const double xij[3] = {delx, dely, delz};
       const double vij[3] = {v[i].x - v[j].x, v[i].y - v[j].y, v[i].z - v[j].z};
-      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
-                              rmass[j], radius[i] + radius[j], r, xij, vij);
+      DEMBondLaw::add_damping(F, (DAMP == SPHDEM::DAMP_MIXED) ? p.damp : DAMP, p.dampc, kij,
+                              rmass[i], rmass[j], radius[i] + radius[j], r, xij, vij);
     }
     const double fx = F[0], fy = F[1], fz = F[2];
     f[i].x += fx;
@@ -899,78 +976,6 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
         tally_thr(thr, i, j, nlocal, how, ebond, fx, fy, fz, delx, dely, delz);
       else
         tally(i, j, nlocal, how, ebond, fx, fy, fz, delx, dely, delz);
-    }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   contacts of touching pairs: elastic if unbonded, damping if touching; over the contact
-   candidates of map_partners, in the order of the half list
-------------------------------------------------------------------------- */
-
-template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
-void PairDEMLatticeBond::contact_loop(int iifrom, int iito, double **fthr, ThrData *thr)
-{
-  const auto *const x = (const dbl3 *) atom->x[0];
-  const auto *const v = (const dbl3 *) atom->v[0];
-  auto *const f = (dbl3 *) fthr[0];
-  const double *const radius = atom->radius;
-  const double *const rmass = atom->rmass;
-  const int *const type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int *const ilist = list->ilist;
-  const int *const cf = cfirst.data();
-  const int *const cn = cneigh.data();
-
-  const double *const *const kh = khalf;
-
-  for (int ii = iifrom; ii < iito; ii++) {
-    if (cf[ii] == cf[ii + 1]) continue;
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i].x, yi = x[i].y, zi = x[i].z, radi = radius[i];
-    for (int k = cf[ii]; k < cf[ii + 1]; k++) {
-      const int j = cn[k] & NEIGHMASK;
-      const double delx = xi - x[j].x, dely = yi - x[j].y, delz = zi - x[j].z;
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radi + radius[j];
-      if (rsq >= radsum * radsum) continue;
-      const int jtype = type[j];
-      const bool bonded = cn[k] & CONTACT_BONDED;    // then damped: skipped pairs are not here
-      const int ds = dampstyle[itype][jtype];
-      const double r = sqrt(rsq);
-      const double kij = DEMBondLaw::kij_half(kh[itype][jtype], radsum);
-      double F[3] = {0.0, 0.0, 0.0}, evdwl = 0.0;
-      if (!bonded) {
-        const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
-        F[0] = fpair * delx;
-        F[1] = fpair * dely;
-        F[2] = fpair * delz;
-        if (EFLAG) evdwl = DEMBondLaw::contact_energy(kij, r, radsum);
-      }
-      // damped as touching: map_partners kept a bonded pair only if it is (a dashpot, and not
-      // carried by its bond), so every candidate with a dashpot is
-      if (ds != DAMP_NONE) {
-        const double xij[3] = {delx, dely, delz};
-        const double vij[3] = {v[i].x - v[j].x, v[i].y - v[j].y, v[i].z - v[j].z};
-        DEMBondLaw::add_damping(F, ds, dampc[itype][jtype], kij, rmass[i], rmass[j], radsum, r, xij,
-                                vij);
-      }
-      const double fx = F[0], fy = F[1], fz = F[2];
-      f[i].x += fx;
-      f[i].y += fy;
-      f[i].z += fz;
-      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
-        f[j].x -= fx;
-        f[j].y -= fy;
-        f[j].z -= fz;
-      }
-      if (EVFLAG) {
-        if (thr)
-          tally_thr(thr, i, j, nlocal, NEWTON_PAIR, evdwl, fx, fy, fz, delx, dely, delz);
-        else
-          tally(i, j, nlocal, NEWTON_PAIR, evdwl, fx, fy, fz, delx, dely, delz);
-      }
     }
   }
 }

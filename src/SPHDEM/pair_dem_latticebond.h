@@ -13,6 +13,8 @@ PairStyle(dem/latticebond,PairDEMLatticeBond);
 #define LMP_PAIR_DEM_LATTICEBOND_H
 
 #include "pair.h"
+#include "sphdem_dem_contact.h"
+#include "sphdem_passes.h"
 
 #include <cstdio>
 #include <string>
@@ -20,7 +22,7 @@ PairStyle(dem/latticebond,PairDEMLatticeBond);
 
 namespace LAMMPS_NS {
 
-class PairDEMLatticeBond : public Pair {
+class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
  public:
   PairDEMLatticeBond(class LAMMPS *);
   ~PairDEMLatticeBond() override;
@@ -41,6 +43,8 @@ class PairDEMLatticeBond : public Pair {
 
   // reproducible yes: the same result on any number of ranks (sphdem_pair_order.h)
   bool reproducible() const { return ordered != 0; }
+  // the largest radius of every type's particles (over the ranks), for contact cutoffs
+  static void max_radius_per_type(class LAMMPS *lmp, std::vector<double> &maxrad);
   // the pair dem/latticebond of the run, alone or in a hybrid, or null
   static PairDEMLatticeBond *find(class LAMMPS *lmp);
   // a warning when some of the run's SPHDEM pair styles and fix wall/dem have reproducible
@@ -73,6 +77,10 @@ class PairDEMLatticeBond : public Pair {
   std::vector<double> maxrad;
 
   double **khalf;    // per type pair: k/2, so that k_ij = khalf (r_i + r_j)
+  // per type pair: the contact law's coefficients (init_one), rows of a flat table
+  std::vector<SPHDEM::ContactCoeff> ccoeff;
+  std::vector<SPHDEM::ContactCoeff *> ccrow;
+  int damp_form;    // the dashpot form of every damped type pair, or SPHDEM::DAMP_MIXED
 
   class FixDEMBondStore *store;
   class NeighList *listfull;    // occasional full list, for bond creation
@@ -92,8 +100,7 @@ class PairDEMLatticeBond : public Pair {
   };
   std::vector<BondRef> bonds;
   // the contact candidates: the half list less the bonded pairs the contact pass skips
-  // (bonded and not damped as touching); bonded, damped pairs carry CONTACT_BONDED
-  static constexpr int CONTACT_BONDED = 1 << 30;
+  // (bonded and not damped as touching); bonded, damped pairs carry SPHDEM::CONTACT_BONDED
   std::vector<int> cfirst, cneigh;
   bigint mapped_ncalls;    // neighbor->ncalls when the maps were built; -1: stale
   bigint sorted_ncalls;    // neighbor->ncalls when the full list was sorted (reproducible yes)
@@ -108,7 +115,8 @@ class PairDEMLatticeBond : public Pair {
       owner.clear();
     }
   };
-  BreakList breaks;    // this step's, in bond order
+  BreakList breaks;                    // this step's, in bond order
+  std::vector<BreakList> thrbreaks;    // per executor thread: the breaks its bond range decided
 
   void allocate();
   void find_store();
@@ -127,10 +135,21 @@ class PairDEMLatticeBond : public Pair {
   int pair_order() const;
   void tally(int, int, int, int, double, double, double, double, double, double, double);
 
-  // the passes, on a range of the bonds (bond_pass) or of the half list (contact_pass), with
-  // forces into f and tallies into thr (nullptr: this style's own accumulators); the /omp
-  // variant runs them per thread. A bond pass decides the breaks (PASS_DECIDE, into brk),
-  // applies the forces (PASS_FORCE), or both (newton on only)
+  // the step as a list of passes (sphdem_passes.h): the bond pass deciding the breaks (with
+  // newton on and a half list also applying the bond forces), the exchange of the breaks, [the
+  // bond forces], the contacts; compute() runs it here, the /omp variant on threads
+  void build_passes();
+  void prepare_step(int nthreads) override;
+  void finish_step() override;
+  int pass_size(const Pass &) const override;
+  bool thread_tallies() const override { return true; }
+  // the threads' breaks, in thread order (which is bond order), into breaks
+  void join_breaks();
+
+  // the loops of the passes, on a range of the bonds (bond_pass) or of the list (contact_pass),
+  // with forces into f and tallies into thr (nullptr: this style's own accumulators). A bond
+  // pass decides the breaks (PASS_DECIDE, into brk), applies the forces (PASS_FORCE), or both
+  // (newton on only)
   enum { PASS_DECIDE = 1, PASS_FORCE = 2 };
   void bond_pass(int mode, int from, int to, double **f, class ThrData *thr, BreakList &brk);
   void contact_pass(int iifrom, int iito, double **f, class ThrData *thr);
@@ -142,12 +161,8 @@ class PairDEMLatticeBond : public Pair {
   }
 
  private:
-  template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
-  void eval_bonds(int mode, int from, int to, double **f, class ThrData *thr, BreakList &brk);
-  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMPB, int DECIDE, int FORCE>
+  template <int EVFLAG, int EFLAG, int NEWTON_PAIR, int DAMP, int DECIDE, int FORCE>
   void bond_loop(int from, int to, double **f, class ThrData *thr, BreakList &brk);
-  template <int EVFLAG, int EFLAG, int NEWTON_PAIR>
-  void contact_loop(int iifrom, int iito, double **f, class ThrData *thr);
 };
 
 }    // namespace LAMMPS_NS

@@ -13,26 +13,19 @@ PairStyle(dem/latticebond/omp,PairDEMLatticeBondOMP);
 #define LMP_PAIR_DEM_LATTICEBOND_OMP_H
 
 #include "pair_dem_latticebond.h"
-#include "thr_omp.h"
+#include "sphdem_threaded.h"
 
 namespace LAMMPS_NS {
 
-// OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp). The passes are
-// the base class's, run on per-thread ranges of the bond list and of the half list, with
-// per-thread forces, tallies and break records.
-class PairDEMLatticeBondOMP : public PairDEMLatticeBond, public ThrOMP {
+// OpenMP variant (package omp / -sf omp): the passes of dem/latticebond on threads
+// (sphdem_threaded.h), tallying into the threads' accumulators
+class PairDEMLatticeBondOMP : public PairThreaded<PairDEMLatticeBond> {
  public:
   PairDEMLatticeBondOMP(class LAMMPS *);
-
-  void compute(int, int) override;
-  double memory_usage() override;
 
  protected:
   void tally_thr(ThrData *, int, int, int, int, double, double, double, double, double, double,
                  double) override;
-
- private:
-  std::vector<BreakList> thrbreaks;    // per thread: the breaks its bond range decided
 };
 
 }    // namespace LAMMPS_NS

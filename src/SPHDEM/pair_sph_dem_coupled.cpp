@@ -18,7 +18,10 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include "pair_dem_latticebond.h"
+
 #include "physics/sphdem_dem_bond.h"
+#include "sphdem_dem_contact.h"
 #include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
 
@@ -29,9 +32,9 @@ using SPHDEM::DEMBondLaw;
 
 PairSPHDEMCoupled::PairSPHDEMCoupled(LAMMPS *lmp) :
     PairSPHQuinticViscous(lmp), pmode(nullptr), kc(nullptr), dampc(nullptr), dampstyle(nullptr),
-    nsph_alloc(0), ndem_alloc(0), nilist(0), sph_num(nullptr), dem_num(nullptr), sph_first(nullptr),
-    dem_first(nullptr), sph_pairs(nullptr), dem_pairs(nullptr), dem_inum(0), any_dem(false),
-    dem_ilist(nullptr), last_build(-1), mbuf(nullptr), mbuf_n(0)
+    nsph_alloc(0), ndem_alloc(0), nilist(0), sph_num(nullptr), sph_first(nullptr),
+    sph_pairs(nullptr), dem_pairs(nullptr), dem_inum(0), any_dem(false), dem_ilist(nullptr),
+    damp_form(0), last_build(-1), mbuf(nullptr), mbuf_n(0)
 {
 }
 
@@ -42,9 +45,7 @@ PairSPHDEMCoupled::~PairSPHDEMCoupled()
   memory->destroy(dampc);
   memory->destroy(dampstyle);
   memory->destroy(sph_num);
-  memory->destroy(dem_num);
   memory->sfree(sph_first);
-  memory->sfree(dem_first);
   memory->destroy(sph_pairs);
   memory->destroy(dem_pairs);
   memory->destroy(dem_ilist);
@@ -67,6 +68,9 @@ void PairSPHDEMCoupled::allocate_coupled()
   msph.assign(n, 0.0);
   virt.assign(n, 0);
   maxrad.assign(n, 0.0);
+  ccoeff.assign((size_t) n * n, SPHDEM::ContactCoeff());
+  ccrow.resize(n);
+  for (int i = 0; i < n; i++) ccrow[i] = ccoeff.data() + (size_t) i * n;
 }
 
 /* ----------------------------------------------------------------------
@@ -98,12 +102,8 @@ void PairSPHDEMCoupled::coeff(int narg, char **arg)
     int ds = 0;
     double dv = 0.0;
     if (narg == 6) {
-      if (strcmp(arg[4], "damp") == 0)
-        ds = 1;
-      else if (strcmp(arg[4], "zeta") == 0)
-        ds = 2;
-      else
-        error->all(FLERR, 4, "Unknown pair_coeff sph-dem/coupled keyword {}", arg[4]);
+      ds = SPHDEM::damping_keyword(arg[4]);
+      if (ds < 0) error->all(FLERR, 4, "Unknown pair_coeff sph-dem/coupled keyword {}", arg[4]);
       dv = utils::numeric(FLERR, arg[5], false, lmp);
       if (dv < 0.0)
         error->all(FLERR, 5, "Pair_coeff sph-dem/coupled: {} must be >= 0, got {}", arg[4], dv);
@@ -181,23 +181,28 @@ void PairSPHDEMCoupled::coeff(int narg, char **arg)
 
 void PairSPHDEMCoupled::init_style()
 {
+  // DEM-type pairs, and the dashpot form the contact loop is compiled for (that of every
+  // DEM-type pair, else DAMP_MIXED)
   any_dem = false;
+  damp_form = -1;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && pmode[i][j] == MODE_DEM) any_dem = true;
+      if (setflag[i][j] && pmode[i][j] == MODE_DEM) {
+        any_dem = true;
+        if (damp_form < 0)
+          damp_form = dampstyle[i][j];
+        else if (damp_form != dampstyle[i][j])
+          damp_form = SPHDEM::DAMP_MIXED;
+      }
+  if (damp_form < 0) damp_form = SPHDEM::DEMBondLaw::DAMP_NONE;
   if (any_dem && (!atom->radius_flag || !atom->rmass_flag))
     error->all(FLERR,
                "Pair sph-dem/coupled with DEM-type coupling needs per-atom radius and mass: "
                "use atom_style hybrid sphere sph");
   PairSPHQuinticViscous::init_style();
 
-  const int n = atom->ntypes + 1;
-  std::vector<double> onerad(n, 0.0);
-  if (atom->radius_flag)
-    for (int i = 0; i < atom->nlocal; i++)
-      onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
-  maxrad.assign(n, 0.0);
-  MPI_Allreduce(onerad.data(), maxrad.data(), n, MPI_DOUBLE, MPI_MAX, world);
+  // the contact radius of every type (DEM-type pairs' cutoffs)
+  PairDEMLatticeBond::max_radius_per_type(lmp, maxrad);
   last_build = -1;
 }
 
@@ -208,6 +213,7 @@ double PairSPHDEMCoupled::init_one(int i, int j)
     kc[j][i] = kc[i][j];
     dampc[j][i] = dampc[i][j];
     dampstyle[j][i] = dampstyle[i][j];
+    ccrow[i][j] = ccrow[j][i] = {DEMBondLaw::khalf(kc[i][j]), dampstyle[i][j], dampc[i][j]};
     const int n = atom->ntypes + 1;
     kern[(size_t) i * n + j].cutsq = kern[(size_t) j * n + i].cutsq = 0.0;
     return maxrad[i] + maxrad[j];
@@ -241,23 +247,19 @@ void PairSPHDEMCoupled::filter_lists()
   if (nmaxatom > nilist) {
     nilist = nmaxatom;
     memory->destroy(sph_num);
-    memory->destroy(dem_num);
     memory->sfree(sph_first);
-    memory->sfree(dem_first);
     memory->destroy(dem_ilist);
     memory->create(sph_num, nilist, "pair:sph_num");
-    memory->create(dem_num, nilist, "pair:dem_num");
     sph_first = (int **) memory->smalloc(sizeof(int *) * nilist, "pair:sph_first");
-    dem_first = (int **) memory->smalloc(sizeof(int *) * nilist, "pair:dem_first");
     memory->create(dem_ilist, nilist, "pair:dem_ilist");
   }
   int ns = 0, nd = 0;
   dem_inum = 0;
+  dem_off.resize(inum + 1);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     sph_first[i] = sph_pairs + ns;
-    dem_first[i] = dem_pairs + nd;
     int cs = 0, cd = 0;
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -268,11 +270,14 @@ void PairSPHDEMCoupled::filter_lists()
         dem_pairs[nd + cd++] = jlist[jj];
     }
     sph_num[i] = cs;
-    dem_num[i] = cd;
     ns += cs;
+    if (cd) {
+      dem_ilist[dem_inum] = i;
+      dem_off[dem_inum++] = nd;
+    }
     nd += cd;
-    if (cd) dem_ilist[dem_inum++] = i;
   }
+  dem_off[dem_inum] = nd;
 }
 
 void PairSPHDEMCoupled::select_pairs()
@@ -326,66 +331,41 @@ void PairSPHDEMCoupled::build_passes()
                     }});
 }
 
-void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **f)
-{
-  SPHDEM::dispatch(
-      [&](auto EV, auto NP) {
-        contact_pass<EV(), NP()>(iifrom, iito, f);
-      },
-      SPHDEM::Values<0, 1>{}, pass_evflag, SPHDEM::Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
-}
-
 /* ----------------------------------------------------------------------
    DEM-type coupling: elastic repulsive contact (eq. 12) and damping (eq. 13) between an SPH
-   particle (its atom radius is its contact radius) and a DEM particle
+   particle (its atom radius is its contact radius) and a DEM particle, over the filtered list:
+   the one contact loop of the package (sphdem_dem_contact.h)
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR>
-void PairSPHDEMCoupled::contact_pass(int iifrom, int iito, double **f)
+void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **fa)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
-  int *type = atom->type;
+  using SPHDEM::DEMBondLaw;
+  using SPHDEM::Values;
+  struct vec3 {
+    double x, y, z;
+  };
+  const SPHDEM::ContactList cl = {dem_ilist, dem_off.data(), dem_pairs};
+  const auto *const x = (const vec3 *) atom->x[0];
+  const auto *const v = (const vec3 *) atom->v[0];
+  auto *const f = (vec3 *) fa[0];
   const int nlocal = atom->nlocal;
-  for (int ii = iifrom; ii < iito; ii++) {
-    const int i = dem_ilist[ii];
-    const int itype = type[i];
-    const int *jlist = dem_first[i];
-    for (int jj = 0; jj < dem_num[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;
-      const int jtype = type[j];
-      const double r = sqrt(rsq);
-      const double kij = DEMBondLaw::kij(kc[itype][jtype], radius[i], radius[j]);
-      const double fpair = DEMBondLaw::contact_fpair(kij, r, radsum);
-      double F[3] = {fpair * delx, fpair * dely, fpair * delz};
-      const double xij[3] = {delx, dely, delz};
-      const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      DEMBondLaw::add_damping(F, dampstyle[itype][jtype], dampc[itype][jtype], kij, rmass[i],
-                              rmass[j], radsum, r, xij, vij);
-      const double fx = F[0], fy = F[1], fz = F[2];
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-      if (EVFLAG) {
-        const double e = eflag_either ? DEMBondLaw::contact_energy(kij, r, radsum) : 0.0;
-        if (NEWTON_PAIR == SPHDEM::FULL_OWN)
-          ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, delx, dely, delz);
-        else
-          ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, e, 0.0, fx, fy, fz, delx, dely, delz);
-      }
-    }
-  }
+  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
+                DM = SPHDEM::DAMP_MIXED;
+  SPHDEM::dispatch(
+      [&](auto EV, auto E, auto NP, auto D) {
+        SPHDEM::contact_range<EV(), E(), NP(), D()>(
+            iifrom, iito, cl, x, v, f, atom->radius, atom->rmass, atom->type, nlocal, ccrow.data(),
+            NEIGHMASK,
+            [&](int i, int j, double e, double fx, double fy, double fz, double dx, double dy,
+                double dz) {
+              if (NP() == SPHDEM::FULL_OWN)
+                ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, dx, dy, dz);
+              else
+                ev_tally_xyz(i, j, nlocal, NP(), e, 0.0, fx, fy, fz, dx, dy, dz);
+            });
+      },
+      Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<DN, DE, DR, DM>{}, damp_form);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -13,6 +13,7 @@ PairStyle(sph-dem/coupled,PairSPHDEMCoupled);
 #define LMP_PAIR_SPH_DEM_COUPLED_H
 
 #include "pair_sph_quintic_viscous.h"
+#include "sphdem_dem_contact.h"
 
 namespace LAMMPS_NS {
 
@@ -42,11 +43,16 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
 
   // the two pair lists, filtered from the style's neighbour list at every reneighboring
   int nsph_alloc, ndem_alloc, nilist;
-  int *sph_num, *dem_num, **sph_first, **dem_first;
+  int *sph_num, **sph_first;
   int *sph_pairs, *dem_pairs;
   int dem_inum;
-  bool any_dem;    // some type pair has DEM-type coupling
-  int *dem_ilist;
+  bool any_dem;                // some type pair has DEM-type coupling
+  int *dem_ilist;              // the atoms with DEM-type pairs, and their pairs
+  std::vector<int> dem_off;    // dem_pairs[dem_off[ii] .. dem_off[ii + 1]) of dem_ilist[ii]
+  // per type pair: the contact law's coefficients (init_one), rows of a flat table
+  std::vector<SPHDEM::ContactCoeff> ccoeff;
+  std::vector<SPHDEM::ContactCoeff *> ccrow;
+  int damp_form;    // the dashpot form of every DEM-type pair, or SPHDEM::DAMP_MIXED
   bigint last_build;
   double *mbuf;    // per-atom SPH masses, when a type overrides them
   int mbuf_n;
@@ -58,7 +64,6 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   bool has_energy() const override { return any_dem; }
   // the DEM-type contacts of the filtered list entries [iifrom, iito) of dem_ilist, into f
   void contact_range(int iifrom, int iito, double **f);
-  template <int EVFLAG, int NEWTON_PAIR> void contact_pass(int iifrom, int iito, double **f);
 };
 
 }    // namespace LAMMPS_NS

@@ -13,13 +13,13 @@ PairStyle(sph-dem/coupled/omp,PairSPHDEMCoupledOMP);
 #define LMP_PAIR_SPH_DEM_COUPLED_OMP_H
 
 #include "pair_sph_dem_coupled.h"
-#include "pair_sph_threaded.h"
+#include "sphdem_threaded.h"
 
 namespace LAMMPS_NS {
 
 // OpenMP variant (package omp / -sf omp): the passes of sph-dem/coupled (those of
-// sph/quintic/viscous and the DEM-type contacts) on threads (pair_sph_threaded.h)
-class PairSPHDEMCoupledOMP : public PairSPHThreaded<PairSPHDEMCoupled> {
+// sph/quintic/viscous and the DEM-type contacts) on threads (sphdem_threaded.h)
+class PairSPHDEMCoupledOMP : public PairThreaded<PairSPHDEMCoupled> {
  public:
   PairSPHDEMCoupledOMP(class LAMMPS *);
 };

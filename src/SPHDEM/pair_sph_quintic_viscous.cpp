@@ -436,27 +436,19 @@ void PairSPHQuinticViscous::select_pairs()
 void PairSPHQuinticViscous::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  grow_peratom();
-  select_pairs();
+  prepare_step(1);
   pass_evflag = evflag;
-  run_passes();
+  run_passes(atom->nlocal + atom->nghost, atom->f, atom->drho);
   if (vflag_fdotr) virial_fdotr_compute();
+  finish_step();
 }
 
-void PairSPHQuinticViscous::run_passes()
+// (the OpenMP executor needs nthreads copies of the ACC_ARRAY sums)
+void PairSPHQuinticViscous::prepare_step(int nthreads)
 {
-  const int nall = atom->nlocal + atom->nghost;
-  for (const auto &p : passes) {
-    PassTarget t = {nullptr, atom->f, atom->drho, nullptr};
-    int ncol = 0;
-    double **a = pass_array(p, ncol);
-    if (a) {
-      t.acc = a[0];
-      if (nall > 0) memset(a[0], 0, sizeof(double) * (size_t) nall * ncol);
-    }
-    p.body(0, pass_size(p), t);
-    if (p.after) p.after();
-  }
+  nthr_alloc = MAX(nthr_alloc, nthreads);
+  grow_peratom();
+  select_pairs();
 }
 
 int PairSPHQuinticViscous::pass_size(const Pass &p) const
@@ -477,16 +469,18 @@ int PairSPHQuinticViscous::pass_size(const Pass &p) const
 
 double **PairSPHQuinticViscous::pass_array(const Pass &p, int &ncol) const
 {
-  if (p.acc == ACC_BSUM) {
+  if (p.array == ARRAY_BSUM) {
     ncol = nsum_boundary();
     return bsum;
   }
-  if (p.acc == ACC_GRADV) {
-    ncol = ngrad;
-    return gradv;
-  }
-  ncol = 0;
-  return nullptr;
+  ncol = ngrad;
+  return gradv;
+}
+
+// the OpenMP executor tallies no per-pair virial (it takes f.r) and no pair energy
+bool PairSPHQuinticViscous::serial_step() const
+{
+  return vflag_either || eflag_atom || (eflag_global && has_energy());
 }
 
 /* ----------------------------------------------------------------------
@@ -497,66 +491,54 @@ double **PairSPHQuinticViscous::pass_array(const Pass &p, int &ncol) const
 
 void PairSPHQuinticViscous::build_passes()
 {
+  using T = const PassTarget &;
   passes.clear();
   if (bnd_mode == BND_ADAMI) {
-    passes.push_back({RANGE_NALL, ACC_NONE,
-                      [this](int from, int to, const PassTarget &) {
-                        pressure_range(from, to);
-                      },
-                      nullptr, nullptr});
-    passes.push_back({RANGE_LIST, ACC_BSUM,
-                      [this](int from, int to, const PassTarget &t) {
-                        boundary_range(from, to, t.acc);
+    passes.push_back({RANGE_NALL, ACC_NONE, [this](int a, int b, T) {
+                        pressure_range(a, b);
+                      }});
+    passes.push_back({RANGE_LIST, ACC_ARRAY,
+                      [this](int a, int b, T t) {
+                        boundary_range(a, b, t.acc);
                       },
                       [this]() {
                         boundary_comm_reverse();
                       },
-                      nullptr});
+                      nullptr, ARRAY_BSUM});
     passes.push_back({RANGE_NLOCAL, ACC_NONE,
-                      [this](int from, int to, const PassTarget &) {
-                        boundary_extrapolate(from, to);
+                      [this](int a, int b, T) {
+                        boundary_extrapolate(a, b);
                       },
                       [this]() {
                         boundary_comm_forward();
-                      },
-                      nullptr});
+                      }});
   }
   if (full_viscosity()) {
-    passes.push_back({RANGE_NALL, ACC_NONE,
-                      [this](int from, int to, const PassTarget &) {
-                        volume_range(from, to);
-                      },
-                      nullptr, nullptr});
-    passes.push_back({RANGE_ONCE, ACC_NONE,
-                      [this](int, int, const PassTarget &) {
+    passes.push_back({RANGE_NALL, ACC_NONE, [this](int a, int b, T) {
+                        volume_range(a, b);
+                      }});
+    passes.push_back({RANGE_ONCE, ACC_NONE, [this](int, int, T) {
                         pair_cache_setup();
-                      },
-                      nullptr, nullptr});
-    passes.push_back({RANGE_LIST, ACC_GRADV,
-                      [this](int from, int to, const PassTarget &t) {
-                        strain_rate_range(sum_velocities(), from, to, t.acc);
+                      }});
+    passes.push_back({RANGE_LIST, ACC_ARRAY,
+                      [this](int a, int b, T t) {
+                        strain_rate_range(sum_velocities(), a, b, t.acc);
                       },
                       [this]() {
                         strain_rate_comm();
                       },
-                      nullptr});
+                      nullptr, ARRAY_GRADV});
   }
-  passes.push_back({RANGE_NALL, ACC_NONE,
-                    [this](int from, int to, const PassTarget &) {
-                      stress_range(from, to);
-                    },
-                    nullptr, nullptr});
-  passes.push_back({RANGE_LIST, ACC_FORCE,
-                    [this](int from, int to, const PassTarget &t) {
-                      eval_range(pass_evflag, sum_velocities(), from, to, t.f, t.drho);
-                    },
-                    nullptr, nullptr});
+  passes.push_back({RANGE_NALL, ACC_NONE, [this](int a, int b, T) {
+                      stress_range(a, b);
+                    }});
+  passes.push_back({RANGE_LIST, ACC_FORCE, [this](int a, int b, T t) {
+                      eval_range(pass_evflag, sum_velocities(), a, b, t.f, t.drho);
+                    }});
   if (rep_groupbit)
-    passes.push_back({RANGE_LIST, ACC_FORCE,
-                      [this](int from, int to, const PassTarget &t) {
-                        repulsion_range(pass_evflag, from, to, t.f);
-                      },
-                      nullptr, nullptr});
+    passes.push_back({RANGE_LIST, ACC_FORCE, [this](int a, int b, T t) {
+                        repulsion_range(pass_evflag, a, b, t.f);
+                      }});
 }
 
 const double *const *PairSPHQuinticViscous::sum_velocities() const

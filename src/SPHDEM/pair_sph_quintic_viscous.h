@@ -13,19 +13,18 @@ PairStyle(sph/quintic/viscous,PairSPHQuinticViscous);
 #define LMP_PAIR_SPH_QUINTIC_VISCOUS_H
 
 #include "pair.h"
+#include "sphdem_passes.h"
 
 #include "physics/sphdem_boundary_repulsion.h"
 #include "physics/sphdem_eos_tait.h"
 #include "physics/sphdem_kernel_quintic.h"
 
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
-class ThrData;
 
-class PairSPHQuinticViscous : public Pair {
+class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
  public:
   enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2, VISC_FULL_STAB = 3 };
   static constexpr double STAB_DEFAULT = 1.0;
@@ -133,48 +132,16 @@ class PairSPHQuinticViscous : public Pair {
   void grow_peratom();
   void set_material(int, double, double, double, int);
 
-  // The step as a list of passes (issue 18), built once the options are known (init_style), run
-  // by compute() here and by the threaded executor of the OpenMP variants
-  // (pair_sph_threaded.h): each pass is a loop over a range of atoms or of a pair list, the
-  // per-atom sums it adds to, and the communication that follows it. A new pass is added in one
-  // place, for both executors.
-  enum PassRange {
-    RANGE_ONCE,      // not a loop (set-up between passes): body(0, 0, ...) once
-    RANGE_NALL,      // local and ghost atoms
-    RANGE_NLOCAL,    // local atoms
-    RANGE_LIST,      // the entries of the pair list the SPH sums see (lv)
-    RANGE_COUNT      // 0 .. count() (another list)
-  };
-  enum PassAcc {
-    ACC_NONE,     // writes per-atom values of its own range only
-    ACC_BSUM,     // adds to the boundary sums of any atom (nall x NSUM, zeroed before)
-    ACC_GRADV,    // adds to the velocity gradient of any atom (nall x ngrad, zeroed before)
-    ACC_FORCE     // adds to forces and density rates (the last passes of a step)
-  };
-  // where a pass adds: acc (ACC_BSUM, ACC_GRADV), f and drho (ACC_FORCE), a thread's tallies
-  struct PassTarget {
-    double *acc;
-    double **f;
-    double *drho;
-    class ThrData *thr;
-  };
-  struct Pass {
-    PassRange range;
-    PassAcc acc;
-    std::function<void(int, int, const PassTarget &)> body;
-    std::function<void()> after;    // communication, outside any threaded region
-    std::function<int()> count;     // RANGE_COUNT
-  };
-  std::vector<Pass> passes;
-  // the passes of this style's options (init_style); a derived style appends its own
+  // The step as a list of passes (sphdem_passes.h), built once the options are known
+  // (init_style): compute() runs it here, the threaded executor of the OpenMP variants
+  // (sphdem_threaded.h) on threads
+  enum { ARRAY_BSUM = 0, ARRAY_GRADV = 1 };    // the per-atom sums of the ACC_ARRAY passes
+  // the passes of this style's options; a derived style appends its own
   virtual void build_passes();
-  int pass_size(const Pass &) const;
-  // the accumulator of an ACC_BSUM / ACC_GRADV pass and its number of columns
-  double **pass_array(const Pass &, int &ncol) const;
-  // the serial executor
-  void run_passes();
-  // the evflag the force passes tally with (the OpenMP executor runs untallied steps only)
-  int pass_evflag;
+  void prepare_step(int) override;
+  int pass_size(const Pass &) const override;
+  double **pass_array(const Pass &, int &ncol) const override;
+  bool serial_step() const override;
   // whether a pass tallies pair energies (SPH has none; DEM-type contacts have)
   virtual bool has_energy() const { return false; }
 

@@ -3,7 +3,7 @@
    https://doi.org/10.1007/s10596-012-9335-x (Komoroczi, Abe & Urai 2013)
 
    pair_style sph/quintic/viscous/omp: the passes of pair sph/quintic/viscous on OpenMP threads, run by the threaded
-   executor PairSPHThreaded (pair_sph_threaded.h). No formula and no loop is written here.
+   executor PairThreaded (sphdem_threaded.h). No formula and no loop is written here.
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_quintic_viscous_omp.h"
@@ -11,6 +11,6 @@
 using namespace LAMMPS_NS;
 
 PairSPHQuinticViscousOMP::PairSPHQuinticViscousOMP(LAMMPS *lmp) :
-    PairSPHThreaded<PairSPHQuinticViscous>(lmp)
+    PairThreaded<PairSPHQuinticViscous>(lmp)
 {
 }

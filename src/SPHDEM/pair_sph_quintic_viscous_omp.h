@@ -13,13 +13,13 @@ PairStyle(sph/quintic/viscous/omp,PairSPHQuinticViscousOMP);
 #define LMP_PAIR_SPH_QUINTIC_VISCOUS_OMP_H
 
 #include "pair_sph_quintic_viscous.h"
-#include "pair_sph_threaded.h"
+#include "sphdem_threaded.h"
 
 namespace LAMMPS_NS {
 
 // OpenMP variant (LAMMPS OPENMP package conventions: package omp / -sf omp): the base style's
-// passes on threads (pair_sph_threaded.h)
-class PairSPHQuinticViscousOMP : public PairSPHThreaded<PairSPHQuinticViscous> {
+// passes on threads (sphdem_threaded.h)
+class PairSPHQuinticViscousOMP : public PairThreaded<PairSPHQuinticViscous> {
  public:
   PairSPHQuinticViscousOMP(class LAMMPS *);
 };
