@@ -8,8 +8,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_store_local.h"
 #include "memory.h"
 #include "tokenizer.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cstring>
@@ -19,7 +21,7 @@ using namespace LAMMPS_NS;
 
 FixDEMBondStore::FixDEMBondStore(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), maxbond(0), nbond(nullptr), partner(nullptr), r0(nullptr), created(0),
-    nbroken(0), nintact(0), nread(0), nmax_store(0)
+    nbroken(0), fplog(nullptr), fix_local(nullptr), nintact(0), nread(0), nmax_store(0)
 {
   if (narg != 4) error->all(FLERR, "Illegal fix DEM/BONDSTORE command (internal use)");
   maxbond = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -56,6 +58,7 @@ void FixDEMBondStore::set_data_flags()
 
 FixDEMBondStore::~FixDEMBondStore()
 {
+  if (fplog) fclose(fplog);
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(nbond);
@@ -342,4 +345,146 @@ void FixDEMBondStore::sort_lists()
       r0[i][b] = tmp[b].second;
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   create: the check of what form() added, the flags, the count and its log line
+------------------------------------------------------------------------- */
+
+bigint FixDEMBondStore::finish_forming(int overflow, bool sorted)
+{
+  int any = 0;
+  MPI_Allreduce(&overflow, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR,
+               "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond",
+               maxbond);
+  created = 1;
+  set_data_flags();
+  // reproducible yes: each atom's bonds in the order of the partners' IDs, not of the list
+  if (sorted) sort_lists();
+  bigint ends = 0, local = 0;
+  for (int i = 0; i < atom->nlocal; i++) local += nbond[i];
+  MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (ends % 2)
+    error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
+  return ends / 2;
+}
+
+/* ----------------------------------------------------------------------
+   bondlog: every bond formed, once, as "id_low id_high r0", gathered on rank 0 and sorted, so
+   that the file does not depend on the number of ranks; with the breaklog it gives the intact
+   bonds at any step (the analysis of fragments and boudins)
+------------------------------------------------------------------------- */
+
+void FixDEMBondStore::write_bondlog(const std::string &file)
+{
+  std::vector<double> mine;    // (id_low, id_high, r0) triples; tags are exact in a double
+  tagint *tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < nbond[i]; m++)
+      if (tag[i] < partner[i][m]) {
+        mine.push_back((double) tag[i]);
+        mine.push_back((double) partner[i][m]);
+        mine.push_back(r0[i][m]);
+      }
+  int n = (int) mine.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs[nprocs - 1] + counts[nprocs - 1]);
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              world);
+  if (comm->me != 0) return;
+  std::vector<size_t> order(all.size() / 3);
+  for (size_t k = 0; k < order.size(); k++) order[k] = k;
+  std::sort(order.begin(), order.end(), [&all](size_t a, size_t b) {
+    return all[3 * a] < all[3 * b] || (all[3 * a] == all[3 * b] && all[3 * a + 1] < all[3 * b + 1]);
+  });
+  FILE *fp = fopen(file.c_str(), "w");
+  if (!fp) error->one(FLERR, "Pair dem/latticebond cannot open bondlog file {}", file);
+  fmt::print(fp, "# bonds of pair dem/latticebond formed at step {}: id_low id_high r0\n",
+             update->ntimestep);
+  for (size_t k : order)
+    fmt::print(fp, "{} {} {:.10g}\n", (tagint) all[3 * k], (tagint) all[3 * k + 1], all[3 * k + 2]);
+  fclose(fp);
+}
+
+/* ----------------------------------------------------------------------
+   the break log (a new name closes the old file; rank 0 opens the new one) and the local output
+------------------------------------------------------------------------- */
+
+void FixDEMBondStore::set_break_outputs(const std::string &breaklog, FixStoreLocal *local)
+{
+  fix_local = local;
+  if (breaklog == logname && (fplog || breaklog.empty() || comm->me != 0)) return;
+  if (fplog) fclose(fplog);
+  fplog = nullptr;
+  logname = breaklog;
+  if (logname.empty() || comm->me != 0) return;
+  fplog = fopen(logname.c_str(), "w");
+  if (!fplog) error->one(FLERR, "Pair dem/latticebond cannot open breaklog file {}", logname);
+  fputs("# bond breaks of pair dem/latticebond: step time id_low id_high x y z "
+        "(x y z: bond midpoint)\n",
+        fplog);
+}
+
+/* ----------------------------------------------------------------------
+   breaks: the owner of the lower-ID atom of each bond decided, from the distance it saw,
+   before any force of the bond was applied (mine, in the order of the decisions); every rank
+   learns every break of the step (breaks are rare, so one allgather is cheap) and each bond is
+   removed from both lists. True if any rank broke a bond.
+------------------------------------------------------------------------- */
+
+bool FixDEMBondStore::apply_breaks(const Breaks &mine)
+{
+  const int nlocal = atom->nlocal;
+  // the deciding side: remove from the lower-ID atom's list, in the order of the decisions
+  const std::vector<double> &brec = mine.rec;
+  for (int r = 0; r < (int) mine.owner.size(); r++) remove(mine.owner[r], (tagint) brec[5 * r + 1]);
+  int nmine = (int) brec.size(), ntotal = nmine;
+  if (comm->nprocs > 1) MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
+  if (ntotal == 0) return false;
+
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(ntotal);
+  MPI_Allgatherv(brec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
+  const int nrec = ntotal / 5;
+  for (int r = 0; r < nrec; r++) {
+    const tagint ti = (tagint) all[5 * r], tj = (tagint) all[5 * r + 1];
+    const int jl = atom->map(tj);
+    if (jl >= 0 && jl < nlocal) remove(jl, ti);
+  }
+  nbroken += nrec;
+  const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  // local output (store/local): the breaks this rank decided, in the columns of the break log
+  if (fix_local) {
+    for (int r = 0; r < (int) mine.owner.size(); r++) {
+      double row[BREAK_COLUMNS] = {(double) update->ntimestep, now};
+      for (int c = 0; c < 5; c++) row[2 + c] = brec[5 * r + c];
+      const int i = mine.owner[r];
+      const int j = atom->map((tagint) brec[5 * r + 1]);
+      fix_local->add_data(row, i, j >= 0 ? j : i);
+    }
+  }
+  if (fplog) {
+    std::vector<int> order(nrec);
+    for (int r = 0; r < nrec; r++) order[r] = r;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return all[5 * a] < all[5 * b] ||
+          (all[5 * a] == all[5 * b] && all[5 * a + 1] < all[5 * b + 1]);
+    });
+    for (int r : order)
+      fmt::print(fplog, "{} {:.10g} {} {} {:.10g} {:.10g} {:.10g}\n", update->ntimestep, now,
+                 (tagint) all[5 * r], (tagint) all[5 * r + 1], all[5 * r + 2], all[5 * r + 3],
+                 all[5 * r + 4]);
+    fflush(fplog);
+  }
+  return true;
 }

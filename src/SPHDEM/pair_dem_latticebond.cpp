@@ -58,9 +58,9 @@ struct dbl3 {
 
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16), ordered(0),
-    fplog(nullptr), local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr),
-    dampc(nullptr), dampstyle(nullptr), bondable(nullptr), khalf(nullptr), damp_form(0),
-    store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
+    local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr),
+    dampstyle(nullptr), bondable(nullptr), khalf(nullptr), damp_form(0), store(nullptr),
+    listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -74,7 +74,6 @@ PairDEMLatticeBond::~PairDEMLatticeBond()
 {
   delete[] pvector;
   memory->destroy(nbond_d);
-  if (fplog) fclose(fplog);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -126,7 +125,6 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   create_flag = 1;
   damp_bonds = 0;
   maxbond = 16;
-  const std::string oldlog = breaklog;
   breaklog.clear();
   bondlog.clear();
   local_id.clear();
@@ -179,11 +177,6 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
     }
     iarg += 2;
   }
-  // a new (or no) break log: close the old file; init_style() opens the new one
-  if (fplog && breaklog != oldlog) {
-    fclose(fplog);
-    fplog = nullptr;
-  }
   // the bond lists exist from here on once there is a box, so that read_data can fill them
   // (read_data ... fix SPHDEM_DEM_BONDS dembonds DEMBonds)
   if (domain->box_exist) {
@@ -204,9 +197,9 @@ void PairDEMLatticeBond::find_store()
         modify->add_fix(fmt::format("{} all DEM/BONDSTORE {}", STORE_ID, maxbond)));
   } else {
     store = dynamic_cast<FixDEMBondStore *>(fixes[0]);
-    if (store->maxbond != maxbond)
+    if (store->max_bonds() != maxbond)
       error->all(FLERR, "Pair dem/latticebond maxbond {} differs from the existing bond lists' {}",
-                 maxbond, store->maxbond);
+                 maxbond, store->max_bonds());
   }
 }
 
@@ -222,16 +215,16 @@ void PairDEMLatticeBond::find_local_fix()
   if (local_id.empty()) return;
   auto *ifix = modify->get_fix_by_id(local_id);
   if (!ifix)
-    ifix = modify->add_fix(
-        fmt::format("{} all STORE/LOCAL {} {}", local_id, local_every, BREAK_COLUMNS));
+    ifix = modify->add_fix(fmt::format("{} all STORE/LOCAL {} {}", local_id, local_every,
+                                       FixDEMBondStore::BREAK_COLUMNS));
   fix_local = dynamic_cast<FixStoreLocal *>(ifix);
   if (!fix_local || strcmp(ifix->style, "STORE/LOCAL") != 0)
     error->all(FLERR, "Pair dem/latticebond store/local: fix {} is a fix {}, not STORE/LOCAL",
                local_id, ifix->style);
-  if (fix_local->nvalues != BREAK_COLUMNS)
+  if (fix_local->nvalues != FixDEMBondStore::BREAK_COLUMNS)
     error->all(FLERR,
                "Pair dem/latticebond store/local: fix {} stores {} values, the breaks need {}",
-               local_id, fix_local->nvalues, BREAK_COLUMNS);
+               local_id, fix_local->nvalues, FixDEMBondStore::BREAK_COLUMNS);
 }
 
 /* ----------------------------------------------------------------------
@@ -350,19 +343,14 @@ void PairDEMLatticeBond::init_style()
   // settings, coefficients or the bond lists may have changed: map the bonds anew
   mapped_ncalls = -1;
   sorted_ncalls = -1;
-  if (create_flag && !store->created)
+  if (create_flag && !store->formed())
     neighbor
         ->add_request(this,
                       NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_id(1);
 
-  if (!breaklog.empty() && comm->me == 0 && !fplog) {
-    fplog = fopen(breaklog.c_str(), "w");
-    if (!fplog) error->one(FLERR, "Pair dem/latticebond cannot open breaklog file {}", breaklog);
-    fputs("# bond breaks of pair dem/latticebond: step time id_low id_high x y z "
-          "(x y z: bond midpoint)\n",
-          fplog);
-  }
+  // the break log and the local output, where the bond store writes the breaks
+  store->set_break_outputs(breaklog, fix_local);
 }
 
 void PairDEMLatticeBond::max_radius_per_type(LAMMPS *lmp, std::vector<double> &maxrad)
@@ -466,7 +454,7 @@ double PairDEMLatticeBond::init_one(int i, int j)
 
 void PairDEMLatticeBond::setup()
 {
-  if (create_flag && !store->created) create_bonds();
+  if (create_flag && !store->formed()) create_bonds();
   check_timestep();
 }
 
@@ -522,141 +510,24 @@ void PairDEMLatticeBond::create_bonds()
   double **x = atom->x;
   double *radius = atom->radius;
   int *type = atom->type;
-  tagint *tag = atom->tag;
-  int overflow = 0;
-  for (int ii = 0; ii < listfull->inum; ii++) {
-    const int i = listfull->ilist[ii];
-    const int *jlist = listfull->firstneigh[i];
-    for (int jj = 0; jj < listfull->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!bondable[type[i]][type[j]] || !setflag[MIN(type[i], type[j])][MAX(type[i], type[j])])
-        continue;
-      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
-      const double radsum = radius[i] + radius[j];
-      if (r - radsum > tol * 0.5 * radsum) continue;
-      if (!store->add(i, tag[j], r0_mode == R0_SUM ? radsum : r)) overflow = 1;
-    }
-  }
-  int any = 0;
-  MPI_Allreduce(&overflow, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
-    error->all(FLERR,
-               "Pair dem/latticebond: an atom has more than maxbond = {} bonds; raise maxbond",
-               maxbond);
-  store->created = 1;
-  // reproducible yes: each atom's bonds in the order of the partners' IDs, not of the list
-  if (ordered) store->sort_lists();
-  bigint ends = 0, local = 0;
-  for (int i = 0; i < atom->nlocal; i++) local += store->nbond[i];
-  MPI_Allreduce(&local, &ends, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (ends % 2)
-    error->all(FLERR, "Pair dem/latticebond: bond lists are not symmetric ({} bond ends)", ends);
-  if (!bondlog.empty()) write_bondlog();
+  // the rule: bondable type pairs of this style whose gap is within the tolerance
+  const bigint nformed = store->form(
+      listfull,
+      [&](int i, int j, double &len) {
+        if (!bondable[type[i]][type[j]] || !setflag[MIN(type[i], type[j])][MAX(type[i], type[j])])
+          return false;
+        const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+        const double r = sqrt(delx * delx + dely * dely + delz * delz);
+        const double radsum = radius[i] + radius[j];
+        if (r - radsum > tol * 0.5 * radsum) return false;
+        len = (r0_mode == R0_SUM) ? radsum : r;
+        return true;
+      },
+      ordered != 0);
+  if (!bondlog.empty()) store->write_bondlog(bondlog);
   if (comm->me == 0)
-    utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", ends / 2,
-                   atom->natoms ? (double) ends / atom->natoms : 0.0);
-}
-
-/* ----------------------------------------------------------------------
-   bondlog: every bond formed, once, as "id_low id_high r0", gathered on rank 0 and sorted, so
-   that the file does not depend on the number of ranks; with the breaklog it gives the intact
-   bonds at any step (the analysis of fragments and boudins)
-------------------------------------------------------------------------- */
-
-void PairDEMLatticeBond::write_bondlog()
-{
-  std::vector<double> mine;    // (id_low, id_high, r0) triples; tags are exact in a double
-  tagint *tag = atom->tag;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int m = 0; m < store->nbond[i]; m++)
-      if (tag[i] < store->partner[i][m]) {
-        mine.push_back((double) tag[i]);
-        mine.push_back((double) store->partner[i][m]);
-        mine.push_back(store->r0[i][m]);
-      }
-  int n = (int) mine.size(), nprocs = comm->nprocs;
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-    all.resize(displs[nprocs - 1] + counts[nprocs - 1]);
-  }
-  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-              world);
-  if (comm->me != 0) return;
-  std::vector<size_t> order(all.size() / 3);
-  for (size_t k = 0; k < order.size(); k++) order[k] = k;
-  std::sort(order.begin(), order.end(), [&all](size_t a, size_t b) {
-    return all[3 * a] < all[3 * b] || (all[3 * a] == all[3 * b] && all[3 * a + 1] < all[3 * b + 1]);
-  });
-  FILE *fp = fopen(bondlog.c_str(), "w");
-  if (!fp) error->one(FLERR, "Pair dem/latticebond cannot open bondlog file {}", bondlog);
-  fmt::print(fp, "# bonds of pair dem/latticebond formed at step {}: id_low id_high r0\n",
-             update->ntimestep);
-  for (size_t k : order)
-    fmt::print(fp, "{} {} {:.10g}\n", (tagint) all[3 * k], (tagint) all[3 * k + 1], all[3 * k + 2]);
-  fclose(fp);
-}
-
-/* ----------------------------------------------------------------------
-   breaks: the owner of the lower-ID atom of each bond decides, from the distance it sees,
-   before any force of the bond is applied (a bond pass with PASS_DECIDE, into breaks); then all
-   ranks learn every break of this step (breaks are rare, so one allgather is cheap) and remove
-   it from both lists. True if any rank broke a bond.
-------------------------------------------------------------------------- */
-
-bool PairDEMLatticeBond::exchange_breaks()
-{
-  const int nlocal = atom->nlocal;
-  // the deciding side: remove from the lower-ID atom's list, in the order of the decisions
-  const std::vector<double> &brec = breaks.rec;
-  for (int r = 0; r < (int) breaks.owner.size(); r++)
-    store->remove(breaks.owner[r], (tagint) brec[5 * r + 1]);
-  int nmine = (int) brec.size(), ntotal = nmine;
-  if (comm->nprocs > 1) MPI_Allreduce(&nmine, &ntotal, 1, MPI_INT, MPI_SUM, world);
-  if (ntotal == 0) return false;
-
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(ntotal);
-  MPI_Allgatherv(brec.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, world);
-  const int nrec = ntotal / 5;
-  for (int r = 0; r < nrec; r++) {
-    const tagint ti = (tagint) all[5 * r], tj = (tagint) all[5 * r + 1];
-    const int jl = atom->map(tj);
-    if (jl >= 0 && jl < nlocal) store->remove(jl, ti);
-  }
-  store->nbroken += nrec;
-  // local output (store/local): the breaks this rank decided, in the columns of the break log
-  if (fix_local) {
-    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    for (int r = 0; r < (int) breaks.owner.size(); r++) {
-      double row[BREAK_COLUMNS] = {(double) update->ntimestep, now};
-      for (int c = 0; c < 5; c++) row[2 + c] = brec[5 * r + c];
-      const int i = breaks.owner[r];
-      const int j = atom->map((tagint) brec[5 * r + 1]);
-      fix_local->add_data(row, i, j >= 0 ? j : i);
-    }
-  }
-  if (fplog) {
-    std::vector<int> order(nrec);
-    for (int r = 0; r < nrec; r++) order[r] = r;
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return all[5 * a] < all[5 * b] ||
-          (all[5 * a] == all[5 * b] && all[5 * a + 1] < all[5 * b + 1]);
-    });
-    for (int r : order)
-      fmt::print(fplog, "{} {:.10g} {} {} {:.10g} {:.10g} {:.10g}\n", update->ntimestep,
-                 update->atime + (update->ntimestep - update->atimestep) * update->dt,
-                 (tagint) all[5 * r], (tagint) all[5 * r + 1], all[5 * r + 2], all[5 * r + 3],
-                 all[5 * r + 4]);
-    fflush(fplog);
-  }
-  return true;
+    utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", nformed,
+                   atom->natoms ? (double) (2 * nformed) / atom->natoms : 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -671,14 +542,14 @@ void PairDEMLatticeBond::map_partners()
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
-  const int *nb = store->nbond;
   bonds.clear();
   double ends = 0.0;
   for (int i = 0; i < nlocal; i++) {
-    nbond_d[i] = nb[i];
-    ends += nb[i];
-    for (int b = 0; b < nb[i]; b++) {
-      const tagint t = store->partner[i][b];
+    const int nb = store->count(i);
+    nbond_d[i] = nb;
+    ends += nb;
+    for (int b = 0; b < nb; b++) {
+      const tagint t = store->partner_of(i, b);
       int j = atom->map(t);
       if (j < 0)
         error->one(FLERR, "Pair dem/latticebond: bond partner {} of atom {} is missing", t, tag[i]);
@@ -692,7 +563,7 @@ void PairDEMLatticeBond::map_partners()
       if (ordered || !((jlocal || newton) && tag[i] > t)) flags |= BOND_FORCE;
       if (!flags) continue;
       if (!ordered && (jlocal || newton)) flags |= BOND_BOTH;
-      const double r0 = store->r0[i][b];
+      const double r0 = store->rest_length(i, b);
       bonds.push_back({i, j, flags, DEMBondLaw::break_length(r0, epsb[type[i]][type[j]]), r0});
     }
   }
@@ -718,7 +589,7 @@ void PairDEMLatticeBond::map_partners()
     const int *jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const bool bonded = store->find(i, tag[j]) >= 0;
+      const bool bonded = store->bonded(i, tag[j]);
       const bool damp = dampstyle[itype][type[j]] != DAMP_NONE && !(bonded && damp_bonds);
       if (bonded && !damp) continue;
       cneigh.push_back(bonded ? (j | SPHDEM::CONTACT_BONDED) : j);
@@ -748,7 +619,7 @@ void PairDEMLatticeBond::map_if_stale()
 void PairDEMLatticeBond::set_pvector()
 {
   pvector[0] = 0.5 * nbond_ends;    // summed over ranks by compute pair
-  pvector[1] = (comm->me == 0) ? (double) store->nbroken : 0.0;
+  pvector[1] = (comm->me == 0) ? (double) store->broken() : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -788,7 +659,7 @@ void PairDEMLatticeBond::build_passes()
                     nullptr, nbonds});
   passes.push_back({RANGE_ONCE, ACC_NONE, [this](int, int, T) {
                       join_breaks();
-                      if (exchange_breaks()) map_partners();
+                      if (store->apply_breaks(breaks)) map_partners();
                     }});
   if (!onepass)
     passes.push_back({RANGE_COUNT, ACC_FORCE,
@@ -823,10 +694,7 @@ int PairDEMLatticeBond::pass_size(const Pass &p) const
 void PairDEMLatticeBond::join_breaks()
 {
   breaks.clear();
-  for (const auto &b : thrbreaks) {
-    breaks.rec.insert(breaks.rec.end(), b.rec.begin(), b.rec.end());
-    breaks.owner.insert(breaks.owner.end(), b.owner.begin(), b.owner.end());
-  }
+  for (const auto &b : thrbreaks) breaks.append(b);
 }
 
 bool PairDEMLatticeBond::one_pass() const
@@ -940,10 +808,7 @@ void PairDEMLatticeBond::bond_loop(int from, int to, double **fthr, ThrData *thr
     const double delx = x[i].x - x[j].x, dely = x[i].y - x[j].y, delz = x[i].z - x[j].z;
     const double r = sqrt(delx * delx + dely * dely + delz * delz);
     if (DECIDE && DEMBondLaw::broken_at(r, bd.rbreak)) {
-      brk.rec.insert(brk.rec.end(),
-                     {(double) tag[i], (double) tag[j], x[i].x - 0.5 * delx, x[i].y - 0.5 * dely,
-                      x[i].z - 0.5 * delz});
-      brk.owner.push_back(i);
+      brk.add(tag[i], tag[j], x[i].x - 0.5 * delx, x[i].y - 0.5 * dely, x[i].z - 0.5 * delz, i);
       continue;
     }
     if (!FORCE) continue;

@@ -12,6 +12,7 @@ PairStyle(dem/latticebond,PairDEMLatticeBond);
 #ifndef LMP_PAIR_DEM_LATTICEBOND_H
 #define LMP_PAIR_DEM_LATTICEBOND_H
 
+#include "fix_dem_bondstore.h"
 #include "pair.h"
 #include "sphdem_dem_contact.h"
 #include "sphdem_passes.h"
@@ -64,9 +65,7 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   int maxbond;
   int ordered;    // reproducible yes: full list sorted by ID, each atom its own forces
   std::string breaklog, bondlog;
-  FILE *fplog;
   // store/local ID N: the breaks as local output through LAMMPS's fix STORE/LOCAL (dump local)
-  static constexpr int BREAK_COLUMNS = 7;    // step time id_low id_high x y z
   std::string local_id;
   int local_every;
   class FixStoreLocal *fix_local;
@@ -105,16 +104,8 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   bigint mapped_ncalls;    // neighbor->ncalls when the maps were built; -1: stale
   bigint sorted_ncalls;    // neighbor->ncalls when the full list was sorted (reproducible yes)
   double nbond_ends;       // local bond ends, for pvector
-  // the breaks a pass decided: (tag_lo tag_hi x y z) and the local atom (lower ID) of each
-  struct BreakList {
-    std::vector<double> rec;
-    std::vector<int> owner;
-    void clear()
-    {
-      rec.clear();
-      owner.clear();
-    }
-  };
+  // the breaks a pass decided (the bond store's record of them)
+  using BreakList = FixDEMBondStore::Breaks;
   BreakList breaks;                    // this step's, in bond order
   std::vector<BreakList> thrbreaks;    // per executor thread: the breaks its bond range decided
 
@@ -123,11 +114,9 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   void find_local_fix();
   void check_particles();
   void create_bonds();
-  void write_bondlog();
   void check_timestep();
   void map_if_stale();
   void map_partners();
-  bool exchange_breaks();
   void set_pvector();
   // decisions and bond forces in one pass (newton on, half list), else a decision pass first
   bool one_pass() const;
