@@ -256,6 +256,7 @@ void PairSPHDEMCoupled::filter_lists()
   int ns = 0, nd = 0;
   dem_inum = 0;
   dem_off.resize(inum + 1);
+  sph_ilist.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
@@ -271,6 +272,9 @@ void PairSPHDEMCoupled::filter_lists()
     }
     sph_num[i] = cs;
     ns += cs;
+    // the SPH passes visit only atoms with SPH pairs (here rock atoms have none): the threads'
+    // equal shares of the list are then equal shares of the work
+    if (cs) sph_ilist.push_back(i);
     if (cd) {
       dem_ilist[dem_inum] = i;
       dem_off[dem_inum++] = nd;
@@ -287,8 +291,8 @@ void PairSPHDEMCoupled::select_pairs()
     filter_lists();
     last_build = neighbor->lastcall;
   }
-  lv.inum = list->inum;
-  lv.ilist = list->ilist;
+  lv.inum = (int) sph_ilist.size();
+  lv.ilist = sph_ilist.data();
   lv.numneigh = sph_num;
   lv.firstneigh = sph_first;
 
@@ -323,7 +327,7 @@ void PairSPHDEMCoupled::build_passes()
   PairSPHQuinticViscous::build_passes();
   passes.push_back({RANGE_COUNT, ACC_FORCE,
                     [this](int from, int to, const PassTarget &t) {
-                      contact_range(from, to, t.f);
+                      contact_range(from, to, t.f, t.thr);
                     },
                     nullptr,
                     [this]() {
@@ -337,7 +341,7 @@ void PairSPHDEMCoupled::build_passes()
    the one contact loop of the package (sphdem_dem_contact.h)
 ------------------------------------------------------------------------- */
 
-void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **fa)
+void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **fa, ThrData *thr)
 {
   using SPHDEM::DEMBondLaw;
   using SPHDEM::Values;
@@ -358,13 +362,15 @@ void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **fa)
             NEIGHMASK,
             [&](int i, int j, double e, double fx, double fy, double fz, double dx, double dy,
                 double dz) {
-              if (NP() == SPHDEM::FULL_OWN)
+              if (thr)
+                tally_thr(thr, i, j, nlocal, NP(), e, fx, fy, fz, dx, dy, dz);
+              else if (NP() == SPHDEM::FULL_OWN)
                 ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, dx, dy, dz);
               else
                 ev_tally_xyz(i, j, nlocal, NP(), e, 0.0, fx, fy, fz, dx, dy, dz);
             });
       },
-      Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
+      Values<0, 1>{}, evflag, Values<0, 1>{}, evflag && eflag_either,
       Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<DN, DE, DR, DM>{}, damp_form);
 }
 

@@ -44,6 +44,7 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   // the two pair lists, filtered from the style's neighbour list at every reneighboring
   int nsph_alloc, ndem_alloc, nilist;
   int *sph_num, **sph_first;
+  std::vector<int> sph_ilist;    // the atoms of the list with SPH pairs
   int *sph_pairs, *dem_pairs;
   int dem_inum;
   bool any_dem;                // some type pair has DEM-type coupling
@@ -61,9 +62,17 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   void select_pairs() override;
   void filter_lists();
   void build_passes() override;
-  bool has_energy() const override { return any_dem; }
-  // the DEM-type contacts of the filtered list entries [iifrom, iito) of dem_ilist, into f
-  void contact_range(int iifrom, int iito, double **f);
+  // the contacts tally their energy into the threads' accumulators (tally_thr), so only
+  // per-pair virials and per-atom energies need the serial executor
+  bool serial_step() const override { return vflag_either || eflag_atom; }
+  // the DEM-type contacts of the filtered list entries [iifrom, iito) of dem_ilist, into f,
+  // tallying (with this->evflag) into thr (the /omp variant) or this style's accumulators
+  void contact_range(int iifrom, int iito, double **f, class ThrData *thr);
+  // the tally of a thread (the /omp variant; how: SPHDEM::FULL_OWN or the newton setting)
+  virtual void tally_thr(class ThrData *, int, int, int, int, double, double, double, double,
+                         double, double, double)
+  {
+  }
 };
 
 }    // namespace LAMMPS_NS

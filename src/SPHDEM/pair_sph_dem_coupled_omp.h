@@ -22,6 +22,10 @@ namespace LAMMPS_NS {
 class PairSPHDEMCoupledOMP : public PairThreaded<PairSPHDEMCoupled> {
  public:
   PairSPHDEMCoupledOMP(class LAMMPS *);
+
+ protected:
+  void tally_thr(ThrData *, int, int, int, int, double, double, double, double, double, double,
+                 double) override;
 };
 
 }    // namespace LAMMPS_NS

@@ -477,10 +477,10 @@ double **PairSPHQuinticViscous::pass_array(const Pass &p, int &ncol) const
   return gradv;
 }
 
-// the OpenMP executor tallies no per-pair virial (it takes f.r) and no pair energy
+// the OpenMP executor tallies no per-pair virial (it takes f.r); SPH has no pair energy
 bool PairSPHQuinticViscous::serial_step() const
 {
-  return vflag_either || eflag_atom || (eflag_global && has_energy());
+  return vflag_either || eflag_atom;
 }
 
 /* ----------------------------------------------------------------------

@@ -142,8 +142,6 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   int pass_size(const Pass &) const override;
   double **pass_array(const Pass &, int &ncol) const override;
   bool serial_step() const override;
-  // whether a pass tallies pair energies (SPH has none; DEM-type contacts have)
-  virtual bool has_energy() const { return false; }
 
   // The passes' loops, each over a range of atoms. Neighbour loops take the list range
   // [iifrom, iito) and the accumulators they add to.
