@@ -8,7 +8,10 @@ resolution, pure shear at N = 40) in every mode, the modes interleaved and each 
 times, and takes the fastest repetition (the machine's load varies). The time per step is the
 sum of LAMMPS's "Loop time" lines over their steps (the runs of a deck, without the set-up).
 Writes DIR/app_decks.csv (deck, mode, particles, steps, us per step, particle-steps per second,
-speed-up over 1 thread, and the time per step of every repetition) and prints it. The threads use the /omp variants (-sf omp -pk omp 2):
+speed-up over 1 thread, the Pair and the Modify sections of LAMMPS's timing breakdown per step
+(average over the ranks) of the fastest repetition, and the time per step of every
+repetition) and prints it. Modify is the fixes: where it does not shrink with threads, the
+fixes run serially while the other thread waits. The threads use the /omp variants (-sf omp -pk omp 2):
 sph-dem/coupled/omp, dem/latticebond/omp and LAMMPS's own (fix nve/omp); fix sph/predcorr and
 fix wall/dem have none.
 """
@@ -52,7 +55,9 @@ def run(lmp, deck, args, flags, nthreads, nranks):
     t = sum(float(a) for a, s, n in loops)
     steps = sum(int(s) for a, s, n in loops)
     natoms = int(loops[-1][2])
-    return t, steps, natoms
+    sect = {k: sum(float(v) for v in re.findall(rf'^{k} +\| +\S+ +\| +(\S+)', log, re.M))
+            for k in ('Pair', 'Modify')}
+    return t, steps, natoms, sect
 
 
 def main():
@@ -69,20 +74,22 @@ def main():
         best, allreps = {}, {m: [] for m in MODES}
         for rep in range(a.reps):
             for mode, (flags, nt, nr) in MODES.items():
-                t, steps, natoms = run(lmp, deck, None, flags, nt, nr)
+                t, steps, natoms, sect = run(lmp, deck, None, flags, nt, nr)
                 us = 1e6 * t / steps
                 allreps[mode].append(us)
                 if mode not in best or us < best[mode][0]:
-                    best[mode] = (us, steps, natoms)
+                    best[mode] = (us, steps, natoms, 1e6 * sect['Pair'] / steps,
+                                  1e6 * sect['Modify'] / steps)
                 print(f'{deck} {mode} rep {rep + 1}: {us:.1f} us/step', flush=True)
         base = best['1 thread'][0]
-        for mode, (us, steps, natoms) in best.items():
-            rows.append((deck, mode, natoms, steps, us, natoms / us * 1e6, base / us,
+        for mode, (us, steps, natoms, pair, modify) in best.items():
+            rows.append((deck, mode, natoms, steps, us, natoms / us * 1e6, base / us, pair, modify,
                          ' '.join(f'{x:.0f}' for x in allreps[mode])))
     os.makedirs(a.out, exist_ok=True)
-    lines = ['deck,mode,particles,steps,us_per_step,particle_steps_per_s,speedup,every_rep_us']
-    lines += [f'{d},{m},{n},{s},{us:.1f},{ps:.3g},{sp:.2f},{r}'
-              for d, m, n, s, us, ps, sp, r in rows]
+    lines = ['deck,mode,particles,steps,us_per_step,particle_steps_per_s,speedup,pair_us,'
+             'modify_us,every_rep_us']
+    lines += [f'{d},{m},{n},{s},{us:.1f},{ps:.3g},{sp:.2f},{pa:.1f},{mo:.1f},{r}'
+              for d, m, n, s, us, ps, sp, pa, mo, r in rows]
     with open(os.path.join(a.out, 'app_decks.csv'), 'w') as fh:
         fh.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
