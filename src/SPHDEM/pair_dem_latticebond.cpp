@@ -750,30 +750,19 @@ void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrDa
 // sphdem_dem_contact.h), over the candidates of map_partners
 void PairDEMLatticeBond::contact_pass(int iifrom, int iito, double **fthr, ThrData *thr)
 {
-  using SPHDEM::Values;
   const SPHDEM::ContactList cl = {list->ilist, cfirst.data(), cneigh.data()};
-  const auto *const x = (const dbl3 *) atom->x[0];
-  const auto *const v = (const dbl3 *) atom->v[0];
-  auto *const f = (dbl3 *) fthr[0];
   const int nlocal = atom->nlocal;
-  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
-                DM = SPHDEM::DAMP_MIXED;
-  SPHDEM::dispatch(
-      [&](auto EV, auto E, auto NP, auto D) {
-        constexpr int how = NP();
-        SPHDEM::contact_range<EV(), E(), NP(), D()>(
-            iifrom, iito, cl, x, v, f, atom->radius, atom->rmass, atom->type, nlocal, ccrow.data(),
-            NEIGHMASK,
-            [&](int i, int j, double e, double fx, double fy, double fz, double dx, double dy,
-                double dz) {
-              if (thr)
-                tally_thr(thr, i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
-              else
-                tally(i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
-            });
-      },
-      Values<0, 1>{}, pass_evflag, Values<0, 1>{}, pass_evflag && eflag_either,
-      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<DN, DE, DR, DM>{}, damp_form);
+  SPHDEM::contact_pass(pass_evflag, pass_evflag && eflag_either, pair_order(), damp_form, iifrom,
+                       iito, cl, (const dbl3 *) atom->x[0], (const dbl3 *) atom->v[0],
+                       (dbl3 *) fthr[0], atom->radius, atom->rmass, atom->type, nlocal,
+                       ccrow.data(), NEIGHMASK,
+                       [&](int how, int i, int j, double e, double fx, double fy, double fz,
+                           double dx, double dy, double dz) {
+                         if (thr)
+                           tally_thr(thr, i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
+                         else
+                           tally(i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
+                       });
 }
 
 /* ----------------------------------------------------------------------

@@ -12,18 +12,8 @@
 
 #include "pair_dem_latticebond_omp.h"
 
-#include "sphdem_pair_order.h"
-
 using namespace LAMMPS_NS;
 
-PairDEMLatticeBondOMP::PairDEMLatticeBondOMP(LAMMPS *lmp) : PairThreaded<PairDEMLatticeBond>(lmp) {}
-
-void PairDEMLatticeBondOMP::tally_thr(ThrData *thr, int i, int j, int nlocal, int how, double evdwl,
-                                      double fx, double fy, double fz, double delx, double dely,
-                                      double delz)
+PairDEMLatticeBondOMP::PairDEMLatticeBondOMP(LAMMPS *lmp) : PairThreadedDEM<PairDEMLatticeBond>(lmp)
 {
-  if (how == SPHDEM::FULL_OWN)
-    ev_tally_xyz_full_thr(this, i, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
-  else
-    ev_tally_xyz_thr(this, i, j, nlocal, how, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
 }

@@ -19,13 +19,9 @@ namespace LAMMPS_NS {
 
 // OpenMP variant (package omp / -sf omp): the passes of dem/latticebond on threads
 // (sphdem_threaded.h), tallying into the threads' accumulators
-class PairDEMLatticeBondOMP : public PairThreaded<PairDEMLatticeBond> {
+class PairDEMLatticeBondOMP : public PairThreadedDEM<PairDEMLatticeBond> {
  public:
   PairDEMLatticeBondOMP(class LAMMPS *);
-
- protected:
-  void tally_thr(ThrData *, int, int, int, int, double, double, double, double, double, double,
-                 double) override;
 };
 
 }    // namespace LAMMPS_NS

@@ -343,35 +343,23 @@ void PairSPHDEMCoupled::build_passes()
 
 void PairSPHDEMCoupled::contact_range(int iifrom, int iito, double **fa, ThrData *thr)
 {
-  using SPHDEM::DEMBondLaw;
-  using SPHDEM::Values;
   struct vec3 {
     double x, y, z;
   };
   const SPHDEM::ContactList cl = {dem_ilist, dem_off.data(), dem_pairs};
-  const auto *const x = (const vec3 *) atom->x[0];
-  const auto *const v = (const vec3 *) atom->v[0];
-  auto *const f = (vec3 *) fa[0];
   const int nlocal = atom->nlocal;
-  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
-                DM = SPHDEM::DAMP_MIXED;
-  SPHDEM::dispatch(
-      [&](auto EV, auto E, auto NP, auto D) {
-        SPHDEM::contact_range<EV(), E(), NP(), D()>(
-            iifrom, iito, cl, x, v, f, atom->radius, atom->rmass, atom->type, nlocal, ccrow.data(),
-            NEIGHMASK,
-            [&](int i, int j, double e, double fx, double fy, double fz, double dx, double dy,
-                double dz) {
-              if (thr)
-                tally_thr(thr, i, j, nlocal, NP(), e, fx, fy, fz, dx, dy, dz);
-              else if (NP() == SPHDEM::FULL_OWN)
-                ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, dx, dy, dz);
-              else
-                ev_tally_xyz(i, j, nlocal, NP(), e, 0.0, fx, fy, fz, dx, dy, dz);
-            });
-      },
-      Values<0, 1>{}, evflag, Values<0, 1>{}, evflag && eflag_either,
-      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<DN, DE, DR, DM>{}, damp_form);
+  SPHDEM::contact_pass(evflag, evflag && eflag_either, pair_order(), damp_form, iifrom, iito, cl,
+                       (const vec3 *) atom->x[0], (const vec3 *) atom->v[0], (vec3 *) fa[0],
+                       atom->radius, atom->rmass, atom->type, nlocal, ccrow.data(), NEIGHMASK,
+                       [&](int how, int i, int j, double e, double fx, double fy, double fz,
+                           double dx, double dy, double dz) {
+                         if (thr)
+                           tally_thr(thr, i, j, nlocal, how, e, fx, fy, fz, dx, dy, dz);
+                         else if (how == SPHDEM::FULL_OWN)
+                           ev_tally_xyz_full(i, e, 0.0, fx, fy, fz, dx, dy, dz);
+                         else
+                           ev_tally_xyz(i, j, nlocal, how, e, 0.0, fx, fy, fz, dx, dy, dz);
+                       });
 }
 
 /* ---------------------------------------------------------------------- */

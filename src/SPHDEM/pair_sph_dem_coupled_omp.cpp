@@ -8,18 +8,6 @@
 
 #include "pair_sph_dem_coupled_omp.h"
 
-#include "sphdem_pair_order.h"
-
 using namespace LAMMPS_NS;
 
-PairSPHDEMCoupledOMP::PairSPHDEMCoupledOMP(LAMMPS *lmp) : PairThreaded<PairSPHDEMCoupled>(lmp) {}
-
-void PairSPHDEMCoupledOMP::tally_thr(ThrData *thr, int i, int j, int nlocal, int how, double evdwl,
-                                     double fx, double fy, double fz, double delx, double dely,
-                                     double delz)
-{
-  if (how == SPHDEM::FULL_OWN)
-    ev_tally_xyz_full_thr(this, i, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
-  else
-    ev_tally_xyz_thr(this, i, j, nlocal, how, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
-}
+PairSPHDEMCoupledOMP::PairSPHDEMCoupledOMP(LAMMPS *lmp) : PairThreadedDEM<PairSPHDEMCoupled>(lmp) {}

@@ -19,13 +19,9 @@ namespace LAMMPS_NS {
 
 // OpenMP variant (package omp / -sf omp): the passes of sph-dem/coupled (those of
 // sph/quintic/viscous and the DEM-type contacts) on threads (sphdem_threaded.h)
-class PairSPHDEMCoupledOMP : public PairThreaded<PairSPHDEMCoupled> {
+class PairSPHDEMCoupledOMP : public PairThreadedDEM<PairSPHDEMCoupled> {
  public:
   PairSPHDEMCoupledOMP(class LAMMPS *);
-
- protected:
-  void tally_thr(ThrData *, int, int, int, int, double, double, double, double, double, double,
-                 double) override;
 };
 
 }    // namespace LAMMPS_NS

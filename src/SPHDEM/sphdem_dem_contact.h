@@ -12,6 +12,7 @@
 #define SPHDEM_DEM_CONTACT_H
 
 #include "physics/sphdem_dem_bond.h"
+#include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
 
 #include <cmath>
@@ -99,6 +100,30 @@ inline void contact_range(int iifrom, int iito, const ContactList &c, const Vec3
       if (EVFLAG) tally(i, j, evdwl, fx, fy, fz, delx, dely, delz);
     }
   }
+}
+
+// contact_range compiled for the run-time switches (sphdem_dispatch.h): evflag, eflag, the pair
+// order (0, 1: half list with newton off/on; FULL_OWN) and the dashpot form. The tally is
+// called as tally(how, i, j, evdwl, fx, fy, fz, delx, dely, delz), how a std::integral_constant
+// of the pair order.
+template <class Vec3, class Tally>
+inline void contact_pass(int evflag, int eflag, int order, int damp_form, int iifrom, int iito,
+                         const ContactList &c, const Vec3 *x, const Vec3 *v, Vec3 *f,
+                         const double *radius, const double *rmass, const int *type, int nlocal,
+                         const ContactCoeff *const *cc, int nmask, Tally &&tally)
+{
+  constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO;
+  dispatch(
+      [&](auto EV, auto E, auto NP, auto D) {
+        contact_range<EV(), E(), NP(), D()>(iifrom, iito, c, x, v, f, radius, rmass, type, nlocal,
+                                            cc, nmask,
+                                            [&](int i, int j, double e, double fx, double fy,
+                                                double fz, double dx, double dy, double dz) {
+                                              tally(NP, i, j, e, fx, fy, fz, dx, dy, dz);
+                                            });
+      },
+      Values<0, 1>{}, evflag, Values<0, 1>{}, eflag, Values<0, 1, FULL_OWN>{}, order,
+      Values<DN, DE, DR, DAMP_MIXED>{}, damp_form);
 }
 
 }    // namespace SPHDEM

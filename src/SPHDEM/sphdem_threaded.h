@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "fix_omp.h"
+#include "sphdem_pair_order.h"
 #include "suffix.h"
 #include "thr_data.h"
 #include "thr_omp.h"
@@ -120,6 +121,25 @@ template <class Base> class PairThreaded : public Base, public ThrOMP {
 #else
     return 0;
 #endif
+  }
+};
+
+// the threaded executor for the styles whose contacts and bonds tally through a virtual
+// tally_thr (dem/latticebond, sph-dem/coupled): the tally into the thread's accumulators, how
+// SPHDEM::FULL_OWN (to i only) or the newton setting of a half-list pair
+template <class Base> class PairThreadedDEM : public PairThreaded<Base> {
+ public:
+  using PairThreaded<Base>::PairThreaded;
+
+ protected:
+  void tally_thr(ThrData *thr, int i, int j, int nlocal, int how, double evdwl, double fx,
+                 double fy, double fz, double delx, double dely, double delz) override
+  {
+    if (how == SPHDEM::FULL_OWN)
+      this->ev_tally_xyz_full_thr(this, i, evdwl, 0.0, fx, fy, fz, delx, dely, delz, thr);
+    else
+      this->ev_tally_xyz_thr(this, i, j, nlocal, how, evdwl, 0.0, fx, fy, fz, delx, dely, delz,
+                             thr);
   }
 };
 
