@@ -525,9 +525,16 @@ void PairDEMLatticeBond::create_bonds()
       },
       ordered != 0);
   if (!bondlog.empty()) store->write_bondlog(bondlog);
+  // the mean over the atoms that got a bond (the bonded DEM atoms, not the fluid around them)
+  bigint nlocal_bonded = 0, nbonded = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (store->count(i) > 0) nlocal_bonded++;
+  MPI_Allreduce(&nlocal_bonded, &nbonded, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0)
-    utils::logmesg(lmp, "pair dem/latticebond: formed {} bonds (mean {:.3f} per atom)\n", nformed,
-                   atom->natoms ? (double) (2 * nformed) / atom->natoms : 0.0);
+    utils::logmesg(
+        lmp,
+        "pair dem/latticebond: formed {} bonds between {} atoms (mean {:.3f} per bonded atom)\n",
+        nformed, nbonded, nbonded ? (double) (2 * nformed) / nbonded : 0.0);
 }
 
 /* ----------------------------------------------------------------------
