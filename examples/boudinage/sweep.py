@@ -11,8 +11,8 @@ one rank into DIR/packings), counts the boudins of every dump frame (analyse.py)
   boudins_vs_strain.csv / .png   the count against eps_yy for every mu
   boudins_vs_mu.png  the final count against mu (log-log) with the fitted exponent and the
                      theory lines n ~ mu (unconfined matrix) and n ~ mu^(1/2) (confined)
-  fig10_panels.png   the final state of every run side by side, layer coloured by horizontal
-                     displacement, matrix grey (KAU13 Fig. 10 style)
+  fig10_panels.png   the final state of every run side by side, every boudin (cluster of
+                     intact bonds) in its own colour, matrix grey (KAU13 Fig. 10 style)
 With --check the pass criteria of issue 6 are asserted: the final boudin count does not
 decrease with mu, and the count at the largest mu is larger than at the smallest. The fitted
 d ln n / d ln mu is printed and written to the CSV.
@@ -125,19 +125,23 @@ def main():
     sphdem.plot.line_plot(os.path.join(a.out, 'boudins_vs_mu.png'), series,
                           xlabel='matrix viscosity mu (Pa s)', ylabel='boudins at the end',
                           logx=True, logy=True)
-    # KAU13 Fig. 10 style: the final state of every run, one panel per mu, stacked; the layer
-    # coloured by horizontal displacement (one colour scale), the matrix grey
-    finals = [sphdem.read_dump(os.path.join(r['dir'], 'dump.boudinage'))[-1] for r in res]
-    vlim = max(float(np.max(np.abs(sphdem.plot.horizontal_displacement(f)))) for f in finals)
-    fig, axes = sphdem.plot.new_figure(8.0, 1.6 * len(finals) + 0.4, len(finals), 1)
+    # KAU13 Fig. 10 style: the final state of every run, one panel per mu, stacked; every boudin
+    # (cluster of intact bonds of at least min_size particles) in its own colour, numbered from
+    # the left, smaller debris dark grey, the matrix light grey
+    fig, axes = sphdem.plot.new_figure(8.0, 1.6 * len(res) + 0.4, len(res), 1)
     axes = np.atleast_1d(axes)
-    for ax, r, n, f in zip(axes, res, ns, finals):
-        coll = sphdem.plot.draw_frame(ax, f, dem_types=[2], sph_types=[1], vlim=vlim,
-                                      title=f"mu = {r['mu']:g} Pa s: {n} boudins at "
-                                            f"eps_xx = {r['rows'][-1]['exx']:.2f}, "
-                                            f"eps_yy = {r['rows'][-1]['eyy']:.2f}")
+    for ax, r, n in zip(axes, res, ns):
+        f = sphdem.read_dump(os.path.join(r['dir'], 'dump.boudinage'))[-1]
+        bonds = sphdem.read_bondlog(os.path.join(r['dir'], 'bonds.dat'))
+        breaks = sphdem.read_breaklog(os.path.join(r['dir'], 'breaks.dat'))
+        ids = np.asarray(f['id'])[np.asarray(f['type']) == analyse.LAYER_TYPE]
+        labels = sphdem.cluster_labels(ids, sphdem.intact_bonds(bonds, breaks, step=f.timestep))
+        sphdem.plot.draw_fragments(ax, f, labels, dem_types=[analyse.LAYER_TYPE], sph_types=[1],
+                                   min_size=min_size,
+                                   title=f"mu = {r['mu']:g} Pa s: {n} boudins at "
+                                         f"eps_xx = {r['rows'][-1]['exx']:.2f}, "
+                                         f"eps_yy = {r['rows'][-1]['eyy']:.2f}")
         ax.set_aspect('equal')
-    fig.colorbar(coll, ax=list(axes), shrink=0.6, label='horizontal displacement (m)')
     sphdem.plot.save(fig, os.path.join(a.out, 'fig10_panels.png'), dpi=90)
 
     if a.check:

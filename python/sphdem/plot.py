@@ -131,6 +131,58 @@ def draw_frame(ax, frame, dem_types=None, sph_types=None, ref=None, vlim=None, c
     return coll
 
 
+FRAGMENT_COLOURS = ('#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2',
+                    '#17becf')
+
+
+def draw_fragments(ax, frame, labels, dem_types, sph_types=None, min_size=1, sph_color=SPH_GREY,
+                   radius=None, title=None, small_color='0.25', dem_edge='0.35', dem_linewidth=0.3):
+    """Draw a dump frame with every DEM fragment in its own colour: ``labels`` is the cluster label
+    of every DEM particle (types ``dem_types``, in the frame's order; e.g.
+    :func:`sphdem.clusters.cluster_labels` over the intact bonds). Fragments are numbered from
+    left to right (by mean x) and coloured in turn from ``FRAGMENT_COLOURS``, so that neighbours
+    differ; fragments of fewer than ``min_size`` particles are drawn in ``small_color``. SPH
+    particles (``sph_types``) in ``sph_color``. Returns the number of fragments of at least
+    ``min_size`` particles."""
+    typ = np.asarray(frame['type'])
+    x, y = np.asarray(frame['x'], float), np.asarray(frame['y'], float)
+    if radius is None:
+        area = max(np.ptp(x) * np.ptp(y), 1e-300) if len(x) > 1 else 1.0
+        radius = 0.5 * np.sqrt(area / max(len(x), 1))
+    rad = _radius(frame, radius)
+    dem = np.isin(typ, dem_types)
+    labels = np.asarray(labels)
+    if len(labels) != int(dem.sum()):
+        raise ValueError(f'draw_fragments: {len(labels)} labels for {int(dem.sum())} DEM particles')
+    if sph_types is not None:
+        sph = np.isin(typ, sph_types)
+        if sph.any():
+            draw_particles(ax, x[sph], y[sph], rad[sph], color=sph_color, zorder=1)
+    nfrag = 0
+    if len(labels):
+        uniq, inv, counts = np.unique(labels, return_inverse=True, return_counts=True)
+        xd = x[dem]
+        meanx = np.bincount(inv, weights=xd) / counts
+        big = counts >= min_size
+        order = np.argsort(np.where(big, meanx, np.inf), kind='stable')
+        colour_of = np.empty(len(uniq), dtype=object)
+        colour_of[:] = small_color
+        for k, u in enumerate(order[:int(big.sum())]):
+            colour_of[u] = FRAGMENT_COLOURS[k % len(FRAGMENT_COLOURS)]
+        nfrag = int(big.sum())
+        cols = colour_of[inv]
+        rd = rad[dem]
+        for c in set(cols):
+            m = cols == c
+            draw_particles(ax, xd[m], y[dem][m], rd[m], color=c, zorder=2, edgecolor=dem_edge,
+                           linewidth=dem_linewidth)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    if title is not None:
+        ax.set_title(title, fontsize=9)
+    return nfrag
+
+
 def snapshot(frame, path, dem_types=None, sph_types=None, ref=None, vlim=None, width=6.0,
              dpi=100, title=None, colorbar=True, **kw):
     """One frame to a PNG (see :func:`draw_frame`). Returns ``path``."""

@@ -49,6 +49,27 @@ class TestPlot(unittest.TestCase):
         self.assertAlmostEqual(coll.norm.vmin, -1e-4)
         self.assertAlmostEqual(coll.norm.vmax, 1e-4)
 
+    def test_fragments(self):
+        # the DEM layer split at x = 0 into two fragments, and one lone particle at the far right
+        f = scene()
+        dem = f['type'] == 2
+        xd = f['x'][dem]
+        labels = np.where(xd < 0, 7, 3)
+        labels[np.argmax(xd)] = 99
+        fig, ax = plot.new_figure(4, 2)
+        n = plot.draw_fragments(ax, f, labels, dem_types=[2], sph_types=[1], min_size=2)
+        self.assertEqual(n, 2)
+        left, right, lone = (pixel(fig, ax, -5.5e-3, 1.5e-3), pixel(fig, ax, 5.5e-3, 1.5e-3),
+                             pixel(fig, ax, 9.5e-3, 0.5e-3))
+        c0 = np.array([int(plot.FRAGMENT_COLOURS[0][k:k + 2], 16) for k in (1, 3, 5)])
+        c1 = np.array([int(plot.FRAGMENT_COLOURS[1][k:k + 2], 16) for k in (1, 3, 5)])
+        # numbered from the left, whatever the labels: the left fragment gets the first colour
+        self.assertTrue(np.all(np.abs(left - c0) <= 3), f'left {left}')
+        self.assertTrue(np.all(np.abs(right - c1) <= 3), f'right {right}')
+        self.assertTrue(np.all(np.abs(lone - 64) <= 3), f'lone {lone}')    # small_color 0.25
+        with self.assertRaises(ValueError):
+            plot.draw_fragments(ax, f, labels[:-1], dem_types=[2])
+
     def test_displacement_from_reference(self):
         f = scene()
         ref = Frame(0, f.natoms, f.box, f.boundary, ['id', 'x', 'y'],
