@@ -122,6 +122,15 @@ add_test(NAME deck.pure_shear.ci_grid
 set_tests_properties(deck.pure_shear.ci_grid PROPERTIES LABELS "deck;coupled;pure_shear"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
 
+# Pure shear measured inside the fluid (issue 22): N = 40, mu 750, sigma_diff 150, the default
+# (rows) frame. The walls' mu_rec, the walls' stress over the interior velocity gradient and the
+# interior virial stress over the interior gradient all within 1% of mu, on 1 and 2 ranks
+# (measured -0.70%, 0.00%, +0.12%; KAU13's frame gives +9.9% for the second at N = 24)
+sphdem_deck_test(NAME pure_shear_interior DIR examples/pure_shear INPUT in.pure_shear
+  VARS mu 750 sdiff 150 N 40 fields 10 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/analyse.py ps_history.dat --mu 750 --fields --tol 0.01
+  LABELS "coupled;pure_shear;interface")
+
 # a fluid column on a bonded DEM plate (DEM-type coupling): no penetration, the wall carries
 # plate + fluid within 1%, interior pressure gradient within 3% of rho0 g
 sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.column_on_plate

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Pure-shear sweep over viscosity and differential stress (KAU13 Fig. 5-6), with fits.
 
-    sweep.py [--grid ci|paper] [--N 20] [--jobs 2] [--lmp build/lmp] [--out DIR] [--check]
+    sweep.py [--grid ci|paper] [--N 20] [--frame rows|paper] [--jobs 2] [--lmp build/lmp] [--out DIR]
+             [--check]
 
 Runs in.pure_shear for every (mu, sigma_diff) of the grid (in parallel, one process each),
 analyses each run (analyse.py), and writes to DIR:
@@ -39,11 +40,12 @@ GRIDS = {
 
 
 def run_one(args):
-    lmp, out, N, mu, s, protocol, dump, rho0 = args
+    lmp, out, N, mu, s, protocol, dump, rho0, frame = args
     d = os.path.join(out, f'mu{mu:g}_s{s:g}')
     os.makedirs(d, exist_ok=True)
     cmd = [lmp, '-in', os.path.join(HERE, 'in.pure_shear'), '-var', 'mu', str(mu), '-var', 'sdiff',
            str(s), '-var', 'N', str(N), '-var', 'protocol', protocol, '-var', 'rho0in', f'{rho0:.10g}',
+           '-var', 'frame', frame,
            '-log', 'log.lammps', '-screen', 'none']
     if dump:
         cmd += ['-var', 'dumpfreq', '1']
@@ -60,6 +62,8 @@ def main():
     ap.add_argument('--N', type=int, default=20)
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--protocol', default='creep')
+    ap.add_argument('--frame', default='rows', choices=['rows', 'paper'],
+                    help="the deck's frame: rows (default) or paper (KAU13's double layers)")
     ap.add_argument('--lmp', default=os.path.join(HERE, '..', '..', 'build', 'lmp'))
     ap.add_argument('--out', default='pure_shear_out')
     ap.add_argument('--check', action='store_true')
@@ -74,7 +78,7 @@ def main():
     print(f'grid {a.grid}: {len(grid)} runs, N {a.N}, rho0 {rho0:.4g} kg/m^3, Re from '
           f'{max(rho0 * s * L * L / (4 * mu * mu) for mu, s in grid):.3g} down to '
           f'{min(rho0 * s * L * L / (4 * mu * mu) for mu, s in grid):.3g}')
-    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), a.N, mu, s, a.protocol, k == 0, rho0)
+    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), a.N, mu, s, a.protocol, k == 0, rho0, a.frame)
             for k, (mu, s) in enumerate(grid)]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         res = list(ex.map(run_one, jobs))

@@ -26,8 +26,8 @@ equal sigma_diff/mu are dynamically similar and give the same mu_rec/mu); ``--rh
 density to all, as examples/pure_shear/sweep.py does.
 
 Default: the tiny grid, mu 1000, 2000 Pa s x sigma_diff 100, 200 Pa at N = 16 (4 runs, ~10 s on
-one core), asserting |mu_rec/mu - 1| <= 10%. N = 10 and N = 12 are too coarse for that
-(mu_rec/mu = 1.13 at both); N = 16 gives 1.060 and N = 20 1.022 (examples/pure_shear/README.md).
+one core), asserting |mu_rec/mu - 1| <= 3%. N = 10 gives mu_rec/mu = 0.983, N = 16 0.987 and
+N = 20 0.989 (with the deck's paper frame 1.13, 1.060, 1.022; examples/pure_shear/README.md).
 
     . build/env.sh
     /usr/bin/python3 python/tutorials/tutorial_sweep.py                   # tiny grid, N 16
@@ -129,7 +129,7 @@ def main():
     ap.add_argument('--samples', type=int, default=400, help='history samples (chunks) per run')
     ap.add_argument('--window', type=float, default=0.5, help='fitted fraction of the run')
     ap.add_argument('--rho0', type=float, default=None, help='one density for every run')
-    ap.add_argument('--tol', type=float, default=0.10, help='allowed |mu_rec/mu - 1|')
+    ap.add_argument('--tol', type=float, default=0.03, help='allowed |mu_rec/mu - 1|')
     ap.add_argument('--no-check', action='store_true', help='report only, do not assert')
     ap.add_argument('--csv', help='write the table to this CSV file')
     ap.add_argument('--deck', default=DECK)
