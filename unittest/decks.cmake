@@ -131,6 +131,21 @@ sphdem_deck_test(NAME pure_shear_interior DIR examples/pure_shear INPUT in.pure_
   CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/analyse.py ps_history.dat --mu 750 --fields --tol 0.01
   LABELS "coupled;pure_shear;interface")
 
+# Viscous circular inclusion in pure shear (issue 22; Schmid & Podladchikov 2003): the analytic
+# solution verified numerically, a disk 10 times stiffer than its matrix (R = 10 dx, interface
+# onesided) and a soft one (0.1, the paper's form), each on 1 and 2 ranks: strain rate inside
+# within 3% of 2 mu_m/(mu_m+mu_i) e, L2 errors of velocity and pressure within 5% and 15%
+add_test(NAME deck.inclusion.analytic COMMAND ${SPHDEM_PYTHON} ${_ex}/inclusion/analytic.py --check)
+set_tests_properties(deck.inclusion.analytic PROPERTIES LABELS "deck;interface")
+sphdem_deck_test(NAME inclusion_viscous DIR examples/inclusion INPUT in.viscous_inclusion
+  VARS Rdx 10 ratio 10 iface onesided
+  CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.03 --tol-v 0.05 --tol-p 0.15
+  LABELS "sph;interface")
+sphdem_deck_test(NAME inclusion_soft_plain DIR examples/inclusion INPUT in.viscous_inclusion
+  VARS Rdx 10 ratio 0.1 iface plain
+  CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.03 --tol-v 0.05 --tol-p 0.15
+  LABELS "sph;interface")
+
 # a fluid column on a bonded DEM plate (DEM-type coupling): no penetration, the wall carries
 # plate + fluid within 1%, interior pressure gradient within 3% of rho0 g
 sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.column_on_plate

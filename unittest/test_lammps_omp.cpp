@@ -167,6 +167,49 @@ TEST(OMP, Full3DAdami)
   expect_same(run(o, false), run(o, true), TOL);
 }
 
+// interface onesided (the velocity gradient from same-viscosity neighbours, renormalised): the wall
+// rows get 10 times the fluid's viscosity, so that every fluid particle next to them and every
+// wall particle takes the renormalised gradient; threads against serial, newton on and off, 2D
+// and 3D, and newton on against off
+static const std::vector<std::string> STIFF_WALL = {
+    fmt::format("pair_coeff 2 2 1000.0 1.0 2.0e-2 {}", DX)};
+
+TEST(OMP, OnesidedInterfaceNewtonOn)
+{
+  const Opts o{"viscosity full interface onesided", "on", 2, true};
+  const State ref = run(o, false, STIFF_WALL);
+  expect_same(ref, run(o, true, STIFF_WALL), TOL);
+  // the option acts: the plain form of the same scene ends elsewhere
+  const State plain = run(Opts{"viscosity full", "on", 2, true}, false, STIFF_WALL);
+  double dv = 0.0;
+  for (const auto &p : ref.a)
+    for (int k = 3; k < 6; k++) dv = std::max(dv, std::fabs(p.second[k] - plain.a.at(p.first)[k]));
+  EXPECT_GT(dv, 1.0e-8);
+}
+
+TEST(OMP, OnesidedInterfaceNewtonOffAndOn)
+{
+  const Opts off{"viscosity full interface onesided", "off", 2, true};
+  const Opts on{"viscosity full interface onesided", "on", 2, true};
+  const State ref = run(off, false, STIFF_WALL);
+  expect_same(ref, run(off, true, STIFF_WALL), TOL);
+  expect_same(ref, run(on, false, STIFF_WALL), TOL);
+}
+
+TEST(OMP, OnesidedInterface3D)
+{
+  const Opts o{"viscosity full interface onesided", "on", 3, true};
+  expect_same(run(o, false, STIFF_WALL), run(o, true, STIFF_WALL), TOL);
+}
+
+// with one viscosity everywhere the onesided form changes nothing: bit for bit the plain form
+TEST(OMP, OnesidedWithoutJumpIsPlain)
+{
+  const Opts plain{"viscosity full", "on", 2, true};
+  const Opts os{"viscosity full interface onesided", "on", 2, true};
+  expect_same(run(plain, false), run(os, false), 0.0 + 1e-300);
+}
+
 // a per-atom virial makes the omp style run the serial passes on those steps: still the same
 TEST(OMP, PerAtomVirialSteps)
 {

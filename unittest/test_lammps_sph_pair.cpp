@@ -215,6 +215,11 @@ TEST(SPHPair, BadInputGivesClearErrors)
       {"keyword", {"pair_style sph/quintic/viscous viscosity fast"}, "viscosity form fast"},
       {"trace", {"pair_style sph/quintic/viscous trace 2"}, "trace must be in [0,1]"},
       {"unknown kw", {"pair_style sph/quintic/viscous foo"}, "Unknown pair_style"},
+      {"interface form", {"pair_style sph/quintic/viscous interface sharp"}, "interface form sharp"},
+      {"interface morris",
+       {"pair_style sph/quintic/viscous viscosity morris interface onesided",
+        "pair_coeff 1 1 1000 10 1 1e-3"},
+       "interface onesided needs viscosity full"},
       // issue 17: an h far larger than the periodic box (the run hung in the ghost set-up)
       {"h huge", {"pair_coeff 1 1 1000 10 1 1e3"}, "is longer than the periodic box edge 0.004"},
       {"h above box/3",

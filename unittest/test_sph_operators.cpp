@@ -98,6 +98,61 @@ TEST(SPHStress, StrainRateAlgebraOfALinearField)
     for (int b = 0; b < 3; b++) EXPECT_DOUBLE_EQ(p[a * 3 + b], 2.0 * g[a] * v[b]);
 }
 
+// interface onesided: the gradient summed over one side of a plane only (the same-viscosity
+// neighbours of a particle at a material interface) and renormalised with the moment matrix
+// recovers a linear field exactly, where the plain one-sided sum is off by about half; 2D and 3D
+template <int DIM> static void onesided_gradient_case(double offset)
+{
+  constexpr int NG = DIM * DIM;
+  const double dx = 1.0e-3, h = dx;
+  QuinticKernel k(h, DIM);
+  // the exact gradient A[a][b] = dv^b/dx^a of v = A^T x (any constant part drops out of v_ji)
+  const double A3[9] = {0.3, -0.7, 0.2, 1.1, -0.4, 0.5, 0.05, 0.6, 0.9};
+  double A[NG];
+  for (int a = 0; a < DIM; a++)
+    for (int b = 0; b < DIM; b++) A[a * DIM + b] = A3[a * 3 + b];
+  // particle i at the origin, shifted by offset dx off the lattice; neighbours with y >= 0 only
+  const double xi[3] = {0.0, offset * dx, 0.0};
+  double G[NG] = {0.0}, M[NG] = {0.0};
+  const double vol = std::pow(dx, DIM);
+  const int nz = (DIM == 3) ? 4 : 0;
+  for (int iz = -nz; iz <= nz; iz++)
+    for (int iy = 0; iy <= 4; iy++)
+      for (int ix = -4; ix <= 4; ix++) {
+        const double xj[3] = {ix * dx, (iy + 0.5) * dx, iz * dx};
+        double xji[3], vji[3] = {0.0, 0.0, 0.0}, g[3];
+        double rsq = 0.0;
+        for (int d = 0; d < 3; d++) {
+          xji[d] = (d < DIM) ? xj[d] - xi[d] : 0.0;
+          rsq += xji[d] * xji[d];
+        }
+        if (rsq >= k.cutsq || rsq == 0.0) continue;
+        const double dWr = k.dW_over_r(std::sqrt(rsq));
+        for (int d = 0; d < 3; d++) g[d] = -xji[d] * dWr;    // grad_i W_ij = x_ij (1/r) dW/dr
+        for (int b = 0; b < DIM; b++)
+          for (int a = 0; a < DIM; a++) vji[b] += A[a * DIM + b] * xji[a];
+        add_velgrad_pair<DIM>(G, vol, vji, g);
+        add_moment_pair<DIM>(M, vol, xji, g);
+      }
+  // the plain one-sided sum misses about half of the gradient
+  EXPECT_GT(std::fabs(G[0] - A[0]), 0.2 * std::fabs(A[0]));
+  ASSERT_TRUE(renormalise_velgrad<DIM>(G, M));
+  for (int c = 0; c < NG; c++) EXPECT_NEAR(G[c], A[c], 1e-12) << "component " << c;
+}
+
+TEST(SPHStress, OnesidedRenormalisedGradientIsExactForLinearFields)
+{
+  onesided_gradient_case<2>(0.0);
+  onesided_gradient_case<2>(0.37);
+  onesided_gradient_case<3>(0.0);
+  onesided_gradient_case<3>(0.21);
+  // a (nearly) singular moment matrix: no renormalisation, G left as it was
+  double G[4] = {1.0, 2.0, 3.0, 4.0};
+  const double M[4] = {1.0, 0.0, 0.0, 1.0e-6};
+  EXPECT_FALSE(renormalise_velgrad<2>(G, M));
+  EXPECT_DOUBLE_EQ(G[3], 4.0);
+}
+
 TEST(SPHStress, StabiliserResidualVanishesForLinearFields)
 {
   // v(x) = v0 + G^T x: the residual v_ij - (G_i + G_j)^T x_ij / 2 is zero

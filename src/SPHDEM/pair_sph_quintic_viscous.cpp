@@ -49,8 +49,8 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), ordered(0), sorted_build(-1),
     hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr), sfac(nullptr), vol(nullptr),
     pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6), ngrad(9), stab_beta(0.0),
-    comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1), maxpair_i(0), maxpair(0),
-    pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
+    iface_mode(IFACE_PLAIN), comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1), maxpair_i(0),
+    maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -125,6 +125,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   bnd_mode = BND_PAPER;
   bnd_group.clear();
   stab_beta = STAB_DEFAULT;
+  iface_mode = IFACE_PLAIN;
   rep_group.clear();
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
@@ -182,6 +183,19 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
       if (stab_beta < 0.0)
         error->all(FLERR, iarg + 1, "Pair_style sph/quintic/viscous stabilize must be >= 0, got {}",
                    stab_beta);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "interface") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous interface", error);
+      if (strcmp(arg[iarg + 1], "plain") == 0)
+        iface_mode = IFACE_PLAIN;
+      else if (strcmp(arg[iarg + 1], "onesided") == 0)
+        iface_mode = IFACE_ONESIDED;
+      else
+        error->all(
+            FLERR, iarg + 1,
+            "Unknown pair_style sph/quintic/viscous interface form {}: use plain or onesided",
+            arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "repulsion") == 0) {
       if (iarg + 4 > narg)
@@ -299,8 +313,21 @@ void PairSPHQuinticViscous::init_style()
   visc_mode = (mumax > 0.0) ? visc_request : VISC_NONE;
   if (visc_mode == VISC_FULL && stab_beta > 0.0) visc_mode = VISC_FULL_STAB;
   ncomp = (dim == 2) ? SymTensor<2>::N : SymTensor<3>::N;
-  ngrad = dim * dim;
   const bool full = (visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB);
+  if (iface_mode == IFACE_ONESIDED && visc_request != VISC_FULL)
+    error->all(FLERR,
+               "Pair sph/quintic/viscous interface onesided needs viscosity full (the Morris form "
+               "has no strain rate)");
+  const bool onesided = full && (iface_mode == IFACE_ONESIDED);
+  ngrad = onesided ? 2 * dim * dim + 1 : dim * dim;
+  {
+    const int ntp1 = atom->ntypes + 1;
+    same_visc.assign((size_t) ntp1 * ntp1, 1.0);
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = 1; j <= atom->ntypes; j++)
+        if (material_set[i] && material_set[j] && mu[i] != mu[j])
+          same_visc[(size_t) i * ntp1 + j] = 0.0;
+  }
   comm_forward = full ? ngrad : 0;
   comm_reverse = full ? ngrad : 0;
   if (bnd_mode == BND_ADAMI) {
@@ -392,7 +419,8 @@ void PairSPHQuinticViscous::grow_peratom()
   // sums without boundary adami
   const bool full = full_viscosity();
   const bool adami = (bnd_mode == BND_ADAMI);
-  const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (dim << 2) | (nthr_alloc << 4);
+  const int layout =
+      (full ? 1 : 0) | (adami ? 2 : 0) | (dim << 2) | (ngrad << 4) | (nthr_alloc << 10);
   if (atom->nmax <= nmax && layout == layout_have) return;
   nmax = atom->nmax;
   layout_have = layout;
@@ -578,10 +606,11 @@ void PairSPHQuinticViscous::strain_rate_range(const double *const *v, int iifrom
                                               double *G)
 {
   SPHDEM::dispatch(
-      [&](auto NP, auto D) {
-        strain_rate_loop<NP(), D()>(v, iifrom, iito, G);
+      [&](auto NP, auto D, auto OS) {
+        strain_rate_loop<NP(), D(), OS()>(v, iifrom, iito, G);
       },
-      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<2, 3>{}, dim);
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<2, 3>{}, dim, Values<0, 1>{},
+      ngrad > dim * dim ? 1 : 0);
 }
 
 void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
@@ -772,11 +801,12 @@ void PairSPHQuinticViscous::boundary_comm_forward()
    zeroed by the caller); strain_rate_comm then sums and sends the ghosts'
 ------------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int DIM>
+template <int NEWTON_PAIR, int DIM, int ONESIDED>
 void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int iifrom, int iito,
                                              double *const G)
 {
   constexpr int NG = DIM * DIM;
+  constexpr int NS = ONESIDED ? 2 * NG + 1 : NG;    // per atom: G [, M, other-viscosity count]
   const auto *const xx = (const vec3 *) atom->x[0];
   const auto *const vv = (const vec3 *) v[0];
   const double *const V = vol;    // m/rho of local and ghost atoms
@@ -784,6 +814,7 @@ void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int i
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
   const QuinticKernel *const K = kern.data();
+  const double *const same = same_visc.data();
 
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
@@ -796,7 +827,8 @@ void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int i
     const double vi[3] = {vv[i].x, vv[i].y, vv[i].z};
     const double voli = V[i];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
-    double Gi[NG] = {0.0};
+    const double *const samei = same + (size_t) itype * ntp1;
+    double Gi[NS] = {0.0};
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *const pj = pair_j + pair_off[ii];
@@ -818,13 +850,43 @@ void PairSPHQuinticViscous::strain_rate_loop(const double *const *const v, int i
       const double g[3] = {delx * dWr, dely * dWr, delz * dWr};
       const double vji[3] = {vv[j].x - vi[0], vv[j].y - vi[1], (DIM == 3) ? vv[j].z - vi[2] : 0.0};
       const double volj = V[j];
-      SPHDEM::add_velgrad_pair<DIM>(Gi, volj, vji, g);
-      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
-        SPHDEM::add_velgrad_pair<DIM>(G + (size_t) j * NG, voli, vji, g);
+      if (ONESIDED) {
+        // same viscosity: w = 1, into G and M; another viscosity: counted only
+        const double w = samei[jtype];
+        const double xji[3] = {-delx, -dely, -delz};
+        SPHDEM::add_velgrad_pair<DIM>(Gi, w * volj, vji, g);
+        SPHDEM::add_moment_pair<DIM>(Gi + NG, w * volj, xji, g);
+        Gi[2 * NG] += 1.0 - w;
+        if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
+          double *const Gj = G + (size_t) j * NS;
+          SPHDEM::add_velgrad_pair<DIM>(Gj, w * voli, vji, g);
+          SPHDEM::add_moment_pair<DIM>(Gj + NG, w * voli, xji, g);
+          Gj[2 * NG] += 1.0 - w;
+        }
+      } else {
+        SPHDEM::add_velgrad_pair<DIM>(Gi, volj, vji, g);
+        if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
+          SPHDEM::add_velgrad_pair<DIM>(G + (size_t) j * NG, voli, vji, g);
+      }
     }
     pair_cnt[ii] = npair;
-    double *Go = G + (size_t) i * NG;
-    for (int c = 0; c < NG; c++) Go[c] += Gi[c];
+    double *Go = G + (size_t) i * NS;
+    for (int c = 0; c < NS; c++) Go[c] += Gi[c];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   interface onesided: the owned atoms with a neighbour of another viscosity take the
+   renormalised one-sided gradient M^-1 G (after the reverse communication has summed G and M)
+------------------------------------------------------------------------- */
+
+template <int DIM> void PairSPHQuinticViscous::renormalise_interface()
+{
+  constexpr int NG = DIM * DIM;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    double *const Gi = gradv[i];
+    if (Gi[2 * NG] > 0.0) SPHDEM::renormalise_velgrad<DIM>(Gi, Gi + NG);
   }
 }
 
@@ -861,6 +923,12 @@ void PairSPHQuinticViscous::strain_rate_comm()
 {
   comm_stage = COMM_EPS;
   if (force->newton_pair && !ordered) comm->reverse_comm(this);
+  if (ngrad > dim * dim) {
+    if (dim == 2)
+      renormalise_interface<2>();
+    else
+      renormalise_interface<3>();
+  }
   comm->forward_comm(this);
 }
 
@@ -916,6 +984,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const auto *const vv = (const vec3 *) v[0];
   auto *const ff = (vec3 *) f[0];
   const double *const gv = gradv ? gradv[0] : nullptr;
+  const int gs = ngrad;    // gradv's row: G [, M, count with interface onesided]
   const double beta = stab_beta;
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
@@ -978,8 +1047,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
         if (VISC == VISC_FULL_STAB) {
           const double vij[3] = {vijx, vijy, vijz}, xij[3] = {delx, dely, delz};
           double res[3];
-          SPHDEM::velgrad_residual<DIM>(res, vij, gv + (size_t) i * DIM * DIM,
-                                        gv + (size_t) j * DIM * DIM, xij);
+          SPHDEM::velgrad_residual<DIM>(res, vij, gv + (size_t) i * gs, gv + (size_t) j * gs, xij);
           const double fv = beta * mimj * (muv[itype] + muv[jtype]) * irhoi * Sj[NC] * dWr;
           fx += fv * res[0];
           fy += fv * res[1];
@@ -1143,10 +1211,10 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
     fwrite(&n, sizeof(int), 1, fp);
     fwrite(str.c_str(), sizeof(char), n, fp);
   };
-  const int ivals[2] = {visc_request, bnd_mode};
+  const int ivals[3] = {visc_request, bnd_mode, iface_mode};
   const double dvals[7] = {trace_factor, gvec[0],     gvec[1],     gvec[2],
                            stab_beta,    repulsion.D, repulsion.r0};
-  fwrite(ivals, sizeof(int), 2, fp);
+  fwrite(ivals, sizeof(int), 3, fp);
   fwrite(dvals, sizeof(double), 7, fp);
   write_string(bnd_group);
   write_string(rep_group);
@@ -1164,16 +1232,17 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
     if (n > 0) MPI_Bcast(buf.data(), n, MPI_CHAR, 0, world);
     return std::string(buf.data());
   };
-  int ivals[2] = {0, 0};
+  int ivals[3] = {0, 0, 0};
   double dvals[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
-    utils::sfread(FLERR, ivals, sizeof(int), 2, fp, nullptr, error);
+    utils::sfread(FLERR, ivals, sizeof(int), 3, fp, nullptr, error);
     utils::sfread(FLERR, dvals, sizeof(double), 7, fp, nullptr, error);
   }
-  MPI_Bcast(ivals, 2, MPI_INT, 0, world);
+  MPI_Bcast(ivals, 3, MPI_INT, 0, world);
   MPI_Bcast(dvals, 7, MPI_DOUBLE, 0, world);
   visc_request = ivals[0];
   bnd_mode = ivals[1];
+  iface_mode = ivals[2];
   trace_factor = dvals[0];
   gvec[0] = dvals[1];
   gvec[1] = dvals[2];

@@ -29,6 +29,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2, VISC_FULL_STAB = 3 };
   static constexpr double STAB_DEFAULT = 1.0;
   enum { BND_PAPER = 0, BND_ADAMI = 1 };
+  enum { IFACE_PLAIN = 0, IFACE_ONESIDED = 1 };
 
   PairSPHQuinticViscous(class LAMMPS *);
   ~PairSPHQuinticViscous() override;
@@ -103,8 +104,13 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   double **bsum;       // Shepard sums of boundary particles (BND_ADAMI)
   int ncomp, ngrad;
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
-  int comm_stage;      // which array pack_*_comm moves
-  int layout_have;     // which per-atom arrays grow_peratom() made (options, threads)
+  // interface keyword: IFACE_ONESIDED sums the velocity gradient over neighbours of the same
+  // viscosity, renormalised (sphdem_sph_stress.h); gradv then holds G, M and the count of the
+  // other-viscosity neighbours (ngrad = 2 dim^2 + 1)
+  int iface_mode;
+  std::vector<double> same_visc;    // (ntypes+1)^2: 1 where the two types' mu are equal
+  int comm_stage;                   // which array pack_*_comm moves
+  int layout_have;                  // which per-atom arrays grow_peratom() made (options, threads)
 
   // the pairs and masses the SPH passes see: the whole neighbour list and the atoms' masses here;
   // pair sph-dem/coupled narrows both
@@ -166,8 +172,9 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
 
   template <int EVFLAG, int NEWTON_PAIR> void repulsion_loop(int, int, double **);
   template <int NEWTON_PAIR> void boundary_loop(int, int, double *);
-  template <int NEWTON_PAIR, int DIM>
+  template <int NEWTON_PAIR, int DIM, int ONESIDED>
   void strain_rate_loop(const double *const *, int, int, double *);
+  template <int DIM> void renormalise_interface();
   template <int DIM> void stress_loop(int, int);
   template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
   void eval(const double *const *, int, int, double **, double *);

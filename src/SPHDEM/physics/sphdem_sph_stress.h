@@ -73,6 +73,72 @@ template <int DIM> inline void strain_from_velgrad(double *eps, const double *G,
 }
 
 /* ----------------------------------------------------------------------
+   One-sided velocity gradient at a viscosity jump (an SPHDEM extension, pair_style keyword
+   interface onesided; the paper's form sums over every neighbour). Where two materials of
+   different viscosity meet, the velocity is continuous but its gradient jumps; the plain sum G
+   above smears the jump over the kernel (3h), so a particle of the stiff side next to the
+   interface takes part of the soft side's larger strain rate and, times its larger viscosity, a
+   spurious stress (measured: 170% error in the strain rate of the first row of a disk 10 times
+   stiffer than its matrix, examples/inclusion). The one-sided form sums over the neighbours of
+   the same viscosity only, and corrects the truncated kernel with the moment matrix
+
+     G_i^ab = sum_{j same} V_j d_a W_ij v_ji^b,   M_i^ac = sum_{j same} V_j d_a W_ij x_ji^c,
+     A_i = M_i^-1 G_i   (A^cb = dv^b/dx^c)
+
+   (the gradient correction of Randles & Libersky 1996 and Bonet & Lok 1999), exact for a
+   velocity field linear on the particle's own side. A particle with no neighbour of another
+   viscosity keeps G (M is then close to the identity; not renormalising keeps the bulk and the
+   boundaries exactly as in the paper's form). Units of M: 1 (m^d * 1/m^(d+1) * m).
+------------------------------------------------------------------------- */
+
+// M += w g (x) xji: the moment matrix has the velocity gradient's form with x_ji for v_ji
+template <int DIM>
+inline void add_moment_pair(double *M, double w, const double *xji, const double *g)
+{
+  add_velgrad_pair<DIM>(M, w, xji, g);
+}
+
+// G <- M^-1 G (row-major DIM x DIM); false (G unchanged) when M is too close to singular
+// (|det M| below 1e-3, e.g. a particle with almost no neighbour of its own viscosity)
+template <int DIM> inline bool renormalise_velgrad(double *G, const double *M)
+{
+  double inv[9];
+  if (DIM == 2) {
+    const double det = M[0] * M[3] - M[1] * M[2];
+    if (!(det > 1.0e-3 || det < -1.0e-3)) return false;
+    const double id = 1.0 / det;
+    inv[0] = M[3] * id;
+    inv[1] = -M[1] * id;
+    inv[2] = -M[2] * id;
+    inv[3] = M[0] * id;
+  } else {
+    const double c00 = M[4] * M[8] - M[5] * M[7], c01 = M[5] * M[6] - M[3] * M[8],
+                 c02 = M[3] * M[7] - M[4] * M[6];
+    const double det = M[0] * c00 + M[1] * c01 + M[2] * c02;
+    if (!(det > 1.0e-3 || det < -1.0e-3)) return false;
+    const double id = 1.0 / det;
+    inv[0] = c00 * id;
+    inv[1] = (M[2] * M[7] - M[1] * M[8]) * id;
+    inv[2] = (M[1] * M[5] - M[2] * M[4]) * id;
+    inv[3] = c01 * id;
+    inv[4] = (M[0] * M[8] - M[2] * M[6]) * id;
+    inv[5] = (M[2] * M[3] - M[0] * M[5]) * id;
+    inv[6] = c02 * id;
+    inv[7] = (M[1] * M[6] - M[0] * M[7]) * id;
+    inv[8] = (M[0] * M[4] - M[1] * M[3]) * id;
+  }
+  double A[9];
+  for (int a = 0; a < DIM; a++)
+    for (int b = 0; b < DIM; b++) {
+      double s = 0.0;
+      for (int c = 0; c < DIM; c++) s += inv[a * DIM + c] * G[c * DIM + b];
+      A[a * DIM + b] = s;
+    }
+  for (int k = 0; k < DIM * DIM; k++) G[k] = A[k];
+  return true;
+}
+
+/* ----------------------------------------------------------------------
    Stabiliser of the full-tensor form (an SPHDEM choice, MODEL.md sec. 1: the two-pass operator
    has no response at the particle-scale (Nyquist) mode, which wall forcing excites). A
    Morris-type pairwise term acts on the part of v_ij that the gradients do not explain:

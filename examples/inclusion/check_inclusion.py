@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Compare a run of in.viscous_inclusion (or in.rigid_inclusion) with the analytic solution.
+
+    check_inclusion.py [RUNDIR] [--tol-rate 0.03] [--tol-v 0.05] [--tol-p 0.15] [--csv FILE]
+                       [--map FILE.png]
+
+Reads RUNDIR/inclusion_meta.dat and RUNDIR/inclusion_final.dump (id type x y vx vy mass c_rho;
+type 1 matrix, 2 inclusion, 3 the frame that carries the analytic field) and reports, against
+analytic.py:
+  rate      the inclusion's strain rate (least-squares affine fit over its particles farther
+            than h inside the interface) over e_in = 2 mu_m/(mu_m + mu_i) e;
+  L2 v      sqrt(sum |v - v_a|^2 / sum |v_a|^2) over the fluid particles (types 1, 2) farther
+            than h from the interface;
+  L2 p      sqrt(sum (p - p_a)^2 / sum p_a^2) over the same particles, p from each particle's
+            density by the Tait law less the background P0 (omitted for mu_i = mu_m, where p_a = 0);
+  amp       the surface pressure amplitude: a least-squares fit of p = A (R/r)^2 cos 2theta over
+            the matrix particles between R + h and R + 3h, over the analytic -4 mu_m e lam.
+With tolerances given, exits 1 if any of |rate - 1|, L2 v, L2 p exceeds its bound.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import analytic  # noqa: E402
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.readlines()
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    d = np.loadtxt(lines[9:9 + n], ndmin=2)
+    return dict(zip(cols, d.T))
+
+
+def measure(rundir):
+    w = open(os.path.join(rundir, 'inclusion_meta.dat')).read().split()
+    meta = {k: float(v) for k, v in zip(w[0::2], w[1::2])}
+    D = read_dump(os.path.join(rundir, 'inclusion_final.dump'))
+    e, R, mum, mui = meta['e'], meta['R'], meta['mu_m'], meta['mu_i']
+    h = R / meta['Rdx']
+    x, y, typ = D['x'], D['y'], D['type'].astype(int)
+    r = np.hypot(x, y)
+    c = analytic.coefficients(e, R, mum, mui)
+    # the inclusion's strain rate: affine fit inside R - h
+    s = (typ == 2) & (r < R - h)
+    A = np.c_[np.ones(s.sum()), x[s], y[s]]
+    gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
+    gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
+    rate = 0.5 * (gx[1] - gy[2])
+    rate_rel = rate / c['e_in'] if c['e_in'] != 0 else float('nan')
+    # fields away from the interface
+    f = (typ != 3) & (np.abs(r - R) > h)
+    vxa, vya = analytic.velocity(x, y, e, R, mum, mui)
+    L2v = np.sqrt(((D['vx'] - vxa) ** 2 + (D['vy'] - vya) ** 2)[f].sum() / (vxa ** 2 + vya ** 2)[f].sum())
+    B, rho0, P0 = meta['B'], meta['rho0'], meta['P0']
+    p = B * ((D['c_rho'] / rho0) ** 7 - 1.0) - P0
+    pa = analytic.pressure(x, y, e, R, mum, mui)
+    L2p = np.sqrt(((p - pa) ** 2)[f].sum() / (pa ** 2)[f].sum()) if abs(c['lam']) > 1e-12 else float('nan')
+    ring = (typ == 1) & (r > R + h) & (r < R + 3 * h)
+    cos2 = (x * x - y * y) / np.maximum(r * r, 1e-300)
+    basis = (R / r[ring]) ** 2 * cos2[ring]
+    amp = float(basis @ p[ring] / (basis @ basis))
+    amp_a = 4 * mum * c['C'] / (R * R)
+    return dict(meta=meta, rate_rel=rate_rel, L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a,
+                amp_rel=amp / amp_a if amp_a != 0 else float('nan'), n_in=int(s.sum()), D=D, p=p, pa=pa,
+                vxa=vxa, vya=vya)
+
+
+def draw_map(path, res, dpi=60):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    D, m = res['D'], res['meta']
+    f = D['type'] != 3
+    x, y = D['x'][f] * 1e3, D['y'][f] * 1e3
+    scale = 4 * m['mu_m'] * m['e']
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
+    lim = np.max(np.abs(res['pa'][f])) / scale or 1.0
+    for a, val, title in ((ax[0], res['p'][f] / scale, 'SPH pressure / (4 mu_m e)'),
+                          (ax[1], res['pa'][f] / scale, 'analytic pressure / (4 mu_m e)'),
+                          (ax[2], np.hypot(D['vx'][f] - res['vxa'][f], D['vy'][f] - res['vya'][f])
+                           / (m['e'] * m['R']), '|v - v_a| / (e R)')):
+        kw = dict(vmin=-lim, vmax=lim, cmap='RdBu_r') if a is not ax[2] else dict(cmap='viridis')
+        sc = a.scatter(x, y, c=val, s=4, **kw)
+        th = np.linspace(0, 2 * np.pi, 200)
+        a.plot(m['R'] * 1e3 * np.cos(th), m['R'] * 1e3 * np.sin(th), 'k-', lw=0.6)
+        a.set_aspect('equal')
+        a.set_title(f"mu_i/mu_m = {m['ratio']:g}, R/dx = {m['Rdx']:g}: {title}", fontsize=9)
+        plt.colorbar(sc, ax=a, shrink=0.8)
+    plt.tight_layout()
+    plt.savefig(path, dpi=dpi)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('rundir', nargs='?', default='.')
+    ap.add_argument('--tol-rate', type=float)
+    ap.add_argument('--tol-v', type=float)
+    ap.add_argument('--tol-p', type=float)
+    ap.add_argument('--csv')
+    ap.add_argument('--map')
+    a = ap.parse_args()
+    r = measure(a.rundir)
+    m = r['meta']
+    print(f"inclusion mu_i/mu_m = {m['ratio']:g}, R/dx = {m['Rdx']:g}: strain rate inside / analytic = "
+          f"{r['rate_rel']:.4f} ({r['n_in']} particles), L2 v = {r['L2v']:.4f}, L2 p = {r['L2p']:.4f}, "
+          f"surface pressure amplitude {r['amp']:.4g} Pa / analytic {r['amp_a']:.4g} Pa = {r['amp_rel']:.4f}")
+    line = (f"{m['ratio']:g},{m['Rdx']:g},{r['rate_rel']:.6g},{r['L2v']:.6g},{r['L2p']:.6g},{r['amp_rel']:.6g}")
+    print('csv: ' + line)
+    if a.csv:
+        new = not os.path.exists(a.csv)
+        with open(a.csv, 'a') as fh:
+            if new:
+                fh.write('ratio,Rdx,rate_over_analytic,L2_v,L2_p,amp_over_analytic\n')
+            fh.write(line + '\n')
+    if a.map:
+        draw_map(a.map, r)
+    checks = []
+    if a.tol_rate is not None:
+        checks.append(('|rate/analytic - 1|', abs(r['rate_rel'] - 1), a.tol_rate))
+    if a.tol_v is not None:
+        checks.append(('L2 v', r['L2v'], a.tol_v))
+    if a.tol_p is not None and not np.isnan(r['L2p']):
+        checks.append(('L2 p', r['L2p'], a.tol_p))
+    bad = 0
+    for name, val, tol in checks:
+        ok = val <= tol
+        bad += not ok
+        print(f"{'PASS' if ok else 'FAIL'}: {name} = {val:.4f}, tolerance {tol}")
+    if checks:
+        print(f'{len(checks) - bad} passed, {bad} failed')
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == '__main__':
+    main()
