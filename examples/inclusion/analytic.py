@@ -72,6 +72,26 @@ def pressure(x, y, e, R, mu_m, mu_i):
     return np.where(r2 < R * R, 0.0, 4.0 * mu_m * c['C'] * cos2 / r2s)
 
 
+def velocity_simple(x, y, gdot, R, mu_m, mu_i):
+    """Simple shear v = (gdot y, 0) far away, a free (torque-free) circular inclusion: the rigid
+    rotation at omega = -gdot/2 (the far field's vorticity / 2, Jeffery's rate for a circle) plus
+    the pure-shear solution at rate e = gdot/2 with its extension axis at 45 degrees."""
+    e = 0.5 * gdot
+    c = np.sqrt(0.5)
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    xr, yr = c * (x + y), c * (y - x)
+    ux, uy = velocity(xr, yr, e, R, mu_m, mu_i)
+    return c * (ux - uy) + e * y, c * (ux + uy) - e * x
+
+
+def pressure_simple(x, y, gdot, R, mu_m, mu_i):
+    c = np.sqrt(0.5)
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    return pressure(c * (x + y), c * (y - x), 0.5 * gdot, R, mu_m, mu_i)
+
+
 def check(e=0.03, R=1.0, mu_m=2.0, ratios=(1e-2, 0.1, 1.0, 10.0, 100.0), verbose=True):
     """Numerical checks of the formulas; returns the largest relative residual."""
     worst = 0.0
@@ -128,6 +148,18 @@ def check(e=0.03, R=1.0, mu_m=2.0, ratios=(1e-2, 0.1, 1.0, 10.0, 100.0), verbose
                   f"surface pressure amplitude / (4 mu_m e) = {-c['lam']:.4f}; residuals: div {res[0]:.1e}, "
                   f"{res[2]:.1e}, momentum {res[1]:.1e}, {res[3]:.1e}, interface v {res[4]:.1e}, "
                   f"traction {res[5]:.1e}")
+    # simple shear: the far field (gdot y, 0) and the rigid rotation inside
+    g = 2 * e
+    xf, yf = np.array([40.0 * R, 0.0, -30 * R]), np.array([0.0, 50.0 * R, 25 * R])
+    vx, vy = velocity_simple(xf, yf, g, R, mu_m, 100 * mu_m)
+    # the disturbance decays as (R/r)^2 < 1e-3 there
+    far = max(np.abs(vx - g * yf).max(), np.abs(vy).max()) / (g * 50 * R)
+    vx, vy = velocity_simple(np.array([0.3 * R]), np.array([0.2 * R]), g, R, mu_m, 1e12 * mu_m)
+    rot = max(abs(vx[0] - 0.5 * g * 0.2 * R), abs(vy[0] + 0.5 * g * 0.3 * R)) / (g * R)
+    worst = max(worst, far, rot)
+    if verbose:
+        print(f"simple shear: far field residual {far:.1e} (of gdot r at r = 50 R), rigid rotation inside "
+              f"at -gdot/2: residual {rot:.1e}")
     return worst
 
 

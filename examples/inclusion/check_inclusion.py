@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Compare a run of in.viscous_inclusion (or in.rigid_inclusion) with the analytic solution.
 
-    check_inclusion.py [RUNDIR] [--tol-rate 0.03] [--tol-v 0.05] [--tol-p 0.15] [--csv FILE]
-                       [--map FILE.png]
+    check_inclusion.py [RUNDIR] [--tol-rate 0.03] [--tol-v 0.05] [--tol-p 0.15] [--tol-amp 0.1]
+                       [--csv FILE] [--map FILE.png]
 
 Reads RUNDIR/inclusion_meta.dat and RUNDIR/inclusion_final.dump (id type x y vx vy mass c_rho;
 type 1 matrix, 2 inclusion, 3 the frame that carries the analytic field) and reports, against
@@ -15,7 +15,10 @@ analytic.py:
             density by the Tait law less the background P0 (omitted for mu_i = mu_m, where p_a = 0);
   amp       the surface pressure amplitude: a least-squares fit of p = A (R/r)^2 cos 2theta over
             the matrix particles between R + h and R + 3h, over the analytic -4 mu_m e lam.
-With tolerances given, exits 1 if any of |rate - 1|, L2 v, L2 p exceeds its bound.
+A rigid disk in simple shear (in.rigid_inclusion -var flow simple) reports instead of the strain
+rate its rotation rate over Jeffery's -gdot/2 (the rigid motion of its particles fitted about
+their centroid; --tol-rate bounds its error) and its own strain rate over gdot/2.
+With tolerances given, exits 1 if any of |rate - 1|, L2 v, L2 p, |amp - 1| exceeds its bound.
 """
 import argparse
 import os
@@ -39,7 +42,14 @@ def read_dump(path):
 
 def measure(rundir):
     w = open(os.path.join(rundir, 'inclusion_meta.dat')).read().split()
-    meta = {k: float(v) for k, v in zip(w[0::2], w[1::2])}
+    meta = {}
+    for k, v in zip(w[0::2], w[1::2]):
+        try:
+            meta[k] = float(v)
+        except ValueError:
+            meta[k] = v
+    if meta.get('flow') == 'simple':
+        return measure_simple(rundir, meta)
     D = read_dump(os.path.join(rundir, 'inclusion_final.dump'))
     e, R, mum, mui = meta['e'], meta['R'], meta['mu_m'], meta['mu_i']
     h = R / meta['Rdx']
@@ -52,7 +62,8 @@ def measure(rundir):
     gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
     gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
     rate = 0.5 * (gx[1] - gy[2])
-    rate_rel = rate / c['e_in'] if c['e_in'] != 0 else float('nan')
+    rate_rel = rate / c['e_in'] if abs(c['e_in']) > 1e-9 * e else float('nan')
+    rigid_strain = rate / e    # for a rigid disk (in.rigid_inclusion): its own strain rate over e
     # fields away from the interface
     f = (typ != 3) & (np.abs(r - R) > h)
     vxa, vya = analytic.velocity(x, y, e, R, mum, mui)
@@ -60,15 +71,53 @@ def measure(rundir):
     B, rho0, P0 = meta['B'], meta['rho0'], meta['P0']
     p = B * ((D['c_rho'] / rho0) ** 7 - 1.0) - P0
     pa = analytic.pressure(x, y, e, R, mum, mui)
-    L2p = np.sqrt(((p - pa) ** 2)[f].sum() / (pa ** 2)[f].sum()) if abs(c['lam']) > 1e-12 else float('nan')
+    # a rigid (DEM) disk's particles carry boundary values, not a fluid pressure: the matrix only
+    fp = f & (typ == 1) if 'coupling' in meta else f
+    L2p = np.sqrt(((p - pa) ** 2)[fp].sum() / (pa ** 2)[fp].sum()) if abs(c['lam']) > 1e-12 else float('nan')
     ring = (typ == 1) & (r > R + h) & (r < R + 3 * h)
     cos2 = (x * x - y * y) / np.maximum(r * r, 1e-300)
     basis = (R / r[ring]) ** 2 * cos2[ring]
     amp = float(basis @ p[ring] / (basis @ basis))
     amp_a = 4 * mum * c['C'] / (R * R)
-    return dict(meta=meta, rate_rel=rate_rel, L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a,
+    return dict(meta=meta, rate_rel=rate_rel, strain_rel=rigid_strain, L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a,
                 amp_rel=amp / amp_a if amp_a != 0 else float('nan'), n_in=int(s.sum()), D=D, p=p, pa=pa,
                 vxa=vxa, vya=vya)
+
+
+def measure_simple(rundir, meta):
+    """A free rigid disk (type 2) in simple shear (gdot y, 0): its rotation rate (least-squares
+    rigid motion of its particles about their centroid) over Jeffery's -gdot/2, its strain rate
+    over gdot/2, and the matrix fields against analytic.velocity_simple / pressure_simple."""
+    D = read_dump(os.path.join(rundir, 'inclusion_final.dump'))
+    e, R, mum = meta['e'], meta['R'], meta['mu_m']
+    mui = meta['mu_i']
+    gdot = 2 * e
+    h = R / meta['Rdx']
+    x, y, typ = D['x'], D['y'], D['type'].astype(int)
+    r = np.hypot(x, y)
+    s = typ == 2
+    xc, yc = x[s].mean(), y[s].mean()
+    dxs, dys = x[s] - xc, y[s] - yc
+    vxs, vys = D['vx'][s] - D['vx'][s].mean(), D['vy'][s] - D['vy'][s].mean()
+    omega = float((dxs * vys - dys * vxs).sum() / (dxs * dxs + dys * dys).sum())
+    A = np.c_[np.ones(s.sum()), dxs, dys]
+    gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
+    gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
+    strain = np.hypot(gx[1] - gy[2], gx[2] + gy[1]) / 2      # the disk's own strain rate
+    f = (typ == 1) & (r > R + h)
+    vxa, vya = analytic.velocity_simple(x, y, gdot, R, mum, mui)
+    L2v = np.sqrt(((D['vx'] - vxa) ** 2 + (D['vy'] - vya) ** 2)[f].sum() / (vxa ** 2 + vya ** 2)[f].sum())
+    p = meta['B'] * ((D['c_rho'] / meta['rho0']) ** 7 - 1.0) - meta['P0']
+    pa = analytic.pressure_simple(x, y, gdot, R, mum, mui)
+    L2p = np.sqrt(((p - pa) ** 2)[f].sum() / (pa ** 2)[f].sum())
+    ring = (typ == 1) & (r > R + h) & (r < R + 3 * h)
+    basis = (R / r[ring]) ** 2 * (2 * x[ring] * y[ring] / r[ring] ** 2)
+    amp = float(basis @ p[ring] / (basis @ basis))
+    c = analytic.coefficients(e, R, mum, mui)
+    amp_a = 4 * mum * c['C'] / (R * R)
+    return dict(meta=meta, rate_rel=omega / (-0.5 * gdot), omega=omega, strain_rel=strain / e, L2v=L2v,
+                L2p=L2p, amp=amp, amp_a=amp_a, amp_rel=amp / amp_a, n_in=int(s.sum()), D=D, p=p, pa=pa,
+                vxa=vxa, vya=vya, drift=float(np.hypot(xc, yc) / h))
 
 
 def draw_map(path, res, dpi=60):
@@ -102,14 +151,24 @@ def main():
     ap.add_argument('--tol-rate', type=float)
     ap.add_argument('--tol-v', type=float)
     ap.add_argument('--tol-p', type=float)
+    ap.add_argument('--tol-amp', type=float, help='bound on |surface pressure amplitude / analytic - 1|')
+    ap.add_argument('--tol-rigid', type=float, help="bound on a rigid disk's own strain rate over e")
     ap.add_argument('--csv')
     ap.add_argument('--map')
     a = ap.parse_args()
     r = measure(a.rundir)
     m = r['meta']
-    print(f"inclusion mu_i/mu_m = {m['ratio']:g}, R/dx = {m['Rdx']:g}: strain rate inside / analytic = "
-          f"{r['rate_rel']:.4f} ({r['n_in']} particles), L2 v = {r['L2v']:.4f}, L2 p = {r['L2p']:.4f}, "
-          f"surface pressure amplitude {r['amp']:.4g} Pa / analytic {r['amp_a']:.4g} Pa = {r['amp_rel']:.4f}")
+    if m.get('flow') == 'simple':
+        print(f"rigid disk in simple shear ({m.get('coupling', '?')} coupling), R/dx = {m['Rdx']:g}: rotation rate / "
+              f"(-gdot/2) = {r['rate_rel']:.4f}, disk strain rate / (gdot/2) = {r['strain_rel']:.2e}, centre moved "
+              f"{r['drift']:.3f} h, L2 v = {r['L2v']:.4f}, L2 p = {r['L2p']:.4f}, surface pressure amplitude "
+              f"{r['amp']:.4g} Pa / analytic {r['amp_a']:.4g} Pa = {r['amp_rel']:.4f}")
+    else:
+        inside = (f"disk's strain rate / e = {r['strain_rel']:.2e}" if 'coupling' in m else
+                  f"strain rate inside / analytic = {r['rate_rel']:.4f}")
+        print(f"inclusion mu_i/mu_m = {m['ratio']:g}, R/dx = {m['Rdx']:g}: {inside} "
+              f"({r['n_in']} particles), L2 v = {r['L2v']:.4f}, L2 p = {r['L2p']:.4f}, "
+              f"surface pressure amplitude {r['amp']:.4g} Pa / analytic {r['amp_a']:.4g} Pa = {r['amp_rel']:.4f}")
     line = (f"{m['ratio']:g},{m['Rdx']:g},{r['rate_rel']:.6g},{r['L2v']:.6g},{r['L2p']:.6g},{r['amp_rel']:.6g}")
     print('csv: ' + line)
     if a.csv:
@@ -127,6 +186,10 @@ def main():
         checks.append(('L2 v', r['L2v'], a.tol_v))
     if a.tol_p is not None and not np.isnan(r['L2p']):
         checks.append(('L2 p', r['L2p'], a.tol_p))
+    if a.tol_rigid is not None:
+        checks.append(("|disk's strain rate| / e", abs(r['strain_rel']), a.tol_rigid))
+    if a.tol_amp is not None:
+        checks.append(('|amplitude/analytic - 1|', abs(r['amp_rel'] - 1), a.tol_amp))
     bad = 0
     for name, val, tol in checks:
         ok = val <= tol
