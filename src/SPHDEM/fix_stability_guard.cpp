@@ -256,13 +256,16 @@ void FixStabilityGuard::fail(int i, const char *what, double value, double bound
     error->one(FLERR,
                "Fix stability/guard: atom {} (type {}) at step {}: {} = {} > bound {} "
                "(x = {} {} {}, v = {} {} {}); a run going unstable, often in shear before the "
-               "density shows it: reduce the time step (see the limits of fix sph/predcorr) or "
-               "check the set-up",
+               "density shows it: reduce the time step (see the limits of fix sph/predcorr); a "
+               "density bound crossed at a moving interface may instead mean the fluid is too "
+               "compressible: raise the sound speed c0 (pair_coeff), which cuts density errors "
+               "as 1/c0^2; or check the set-up",
                id, itype, update->ntimestep, what, value, bound, x[i][0], x[i][1], x[i][2], v[i][0],
                v[i][1], v[i][2]);
   else
     error->one(FLERR,
                "Fix stability/guard: atom {} (type {}) at step {}: {} = {} "
-               "(x = {} {} {}); reduce the time step or check the set-up",
+               "(x = {} {} {}); reduce the time step or check the set-up (a too small sound "
+               "speed c0 can also let a run blow up)",
                id, itype, update->ntimestep, what, value, x[i][0], x[i][1], x[i][2]);
 }
