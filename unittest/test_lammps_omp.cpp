@@ -202,6 +202,17 @@ TEST(OMP, OnesidedInterface3D)
   expect_same(run(o, false, STIFF_WALL), run(o, true, STIFF_WALL), TOL);
 }
 
+// density_diffusion (delta-SPH): the continuity term of every pair, threads against serial, newton on
+// and off
+TEST(OMP, DensityDiffusionNewtonOnAndOff)
+{
+  for (const char *nw : {"on", "off"}) {
+    const Opts o{"viscosity full density_diffusion 0.1 boundary adami wall gravity 50.0 0 0", nw, 2,
+                 false};
+    expect_same(run(o, false), run(o, true), TOL);
+  }
+}
+
 // with one viscosity everywhere the onesided form changes nothing: bit for bit the plain form
 TEST(OMP, OnesidedWithoutJumpIsPlain)
 {

@@ -194,6 +194,35 @@ TEST(SPHPair, NewtonOnOffAgree)
     EXPECT_NEAR(xs[0][i], xs[1][i], 1e-10 * std::fabs(xs[0][i]) + 1e-18) << i;
 }
 
+// density_diffusion delta (delta-SPH, Molteni & Colagrossi 2009): at rest, a sinusoidal density
+// gets the rate delta h c0 d^2rho/dx^2 (the continuum limit of the pair term; kh = 0.16 here, so
+// the discrete sum is within a few percent of it), and no rate without the keyword
+TEST(SPHPair, DensityDiffusionIsALaplacianAtRest)
+{
+  const int n = 40;
+  const double dx = 1.0e-3, rho0 = 1000.0, c0 = 10.0, a = 1.0e-3, delta = 0.1;
+  const double k = 2.0 * M_PI / (n * dx);
+  for (double d : {0.0, delta}) {
+    Lammps L;
+    L.cmds(lattice_2d(n, "p p p", 1.0,
+                      fmt::format("sph/quintic/viscous density_diffusion {}", d), 1.0));
+    L.cmd(fmt::format("variable r atom {}*(1+{}*sin({}*x))", rho0, a, k));
+    L.cmd("set group all sph/rho v_r");
+    L.cmd("run 0 post no");
+    auto *atom = L.atom();
+    double worst = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double expect = -d * dx * c0 * k * k * a * rho0 * std::sin(k * atom->x[i][0]);
+      const double scale = delta * dx * c0 * k * k * a * rho0;
+      worst = std::max(worst, std::fabs(atom->drho[i] - expect) / scale);
+    }
+    if (d == 0.0)
+      EXPECT_LT(worst, 1e-12) << "no diffusion without the keyword";
+    else
+      EXPECT_LT(worst, 0.03) << "delta h c0 rho'' against the discrete sum";
+  }
+}
+
 struct BadInput {
   const char *what;
   std::vector<std::string> extra;
@@ -216,6 +245,9 @@ TEST(SPHPair, BadInputGivesClearErrors)
       {"trace", {"pair_style sph/quintic/viscous trace 2"}, "trace must be in [0,1]"},
       {"unknown kw", {"pair_style sph/quintic/viscous foo"}, "Unknown pair_style"},
       {"interface form", {"pair_style sph/quintic/viscous interface sharp"}, "interface form sharp"},
+      {"diffusion negative",
+       {"pair_style sph/quintic/viscous density_diffusion -0.1"},
+       "density_diffusion delta must be >= 0"},
       {"interface morris",
        {"pair_style sph/quintic/viscous viscosity morris interface onesided",
         "pair_coeff 1 1 1000 10 1 1e-3"},

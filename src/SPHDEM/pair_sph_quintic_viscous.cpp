@@ -101,6 +101,7 @@ void PairSPHQuinticViscous::allocate()
   mu.assign(n, 0.0);
   material_set.assign(n, 0);
   kern.assign((size_t) n * n, QuinticKernel());
+  diffc.assign((size_t) n * n, 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -126,6 +127,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   bnd_group.clear();
   stab_beta = STAB_DEFAULT;
   iface_mode = IFACE_PLAIN;
+  diff_delta = 0.0;
   rep_group.clear();
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
@@ -196,6 +198,15 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
             FLERR, iarg + 1,
             "Unknown pair_style sph/quintic/viscous interface form {}: use plain or onesided",
             arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "density_diffusion") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous density_diffusion", error);
+      diff_delta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(diff_delta >= 0.0))
+        error->all(FLERR, iarg + 1,
+                   "Pair_style sph/quintic/viscous density_diffusion delta must be >= 0, got {}",
+                   diff_delta);
       iarg += 2;
     } else if (strcmp(arg[iarg], "repulsion") == 0) {
       if (iarg + 4 > narg)
@@ -397,6 +408,8 @@ double PairSPHQuinticViscous::init_one(int i, int j)
   const int n = atom->ntypes + 1;
   kern[(size_t) i * n + j].set(hcoeff[i][j], domain->dimension);
   kern[(size_t) j * n + i] = kern[(size_t) i * n + j];
+  diffc[(size_t) i * n + j] = diffc[(size_t) j * n + i] =
+      2.0 * diff_delta * hcoeff[i][j] * 0.5 * (eos[i].c0 + eos[j].c0);
   const double cut = kern[(size_t) i * n + j].cut;
   // a support longer than a periodic box edge makes every particle interact with its own images
   // (and LAMMPS would build ghosts for every image: an h of metres in a millimetre box does not
@@ -626,11 +639,12 @@ void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int 
                                        double **f, double *drho)
 {
   SPHDEM::dispatch(
-      [&](auto EV, auto NP, auto V, auto D) {
-        eval<EV(), NP(), V(), D()>(v, iifrom, iito, f, drho);
+      [&](auto EV, auto NP, auto V, auto D, auto DF) {
+        eval<EV(), NP(), V(), D(), DF()>(v, iifrom, iito, f, drho);
       },
       Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(),
-      Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB>{}, visc_mode, Values<2, 3>{}, dim);
+      Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB>{}, visc_mode, Values<2, 3>{}, dim,
+      Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -971,7 +985,7 @@ template <int DIM> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
    pass 2: momentum (eq. 5) and continuity (eq. 7)
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
+template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
 void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int iito,
                                  double **const f, double *const drho)
 {
@@ -992,6 +1006,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const QuinticKernel *const K = kern.data();
   const double *const S = sfac;
   const double *const muv = mu.data();
+  const double *const Dd = diffc.data();
 
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
@@ -1070,11 +1085,18 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
       fyi += fy;
       fzi += fz;
       drhoi += mj * vdotg;
+      double dd = 0.0;
+      if (DIFF) {
+        dd = SPHDEM::density_diffusion_pair(Dd[(size_t) itype * ntp1 + jtype], 1.0 / irhoi,
+                                            1.0 / Sj[NC], dWr);
+        drhoi += dd * mj * Sj[NC];    // V_j = m_j / rho_j
+      }
       if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         ff[j].x -= fx;
         ff[j].y -= fy;
         if (DIM == 3) ff[j].z -= fz;
         drho[j] += mi * vdotg;
+        if (DIFF) drho[j] -= dd * mi * irhoi;
       }
       if (EVFLAG) {
         if (NEWTON_PAIR == SPHDEM::FULL_OWN)
@@ -1212,10 +1234,10 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
     fwrite(str.c_str(), sizeof(char), n, fp);
   };
   const int ivals[3] = {visc_request, bnd_mode, iface_mode};
-  const double dvals[7] = {trace_factor, gvec[0],     gvec[1],     gvec[2],
-                           stab_beta,    repulsion.D, repulsion.r0};
+  const double dvals[8] = {trace_factor, gvec[0],     gvec[1],      gvec[2],
+                           stab_beta,    repulsion.D, repulsion.r0, diff_delta};
   fwrite(ivals, sizeof(int), 3, fp);
-  fwrite(dvals, sizeof(double), 7, fp);
+  fwrite(dvals, sizeof(double), 8, fp);
   write_string(bnd_group);
   write_string(rep_group);
 }
@@ -1233,13 +1255,13 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
     return std::string(buf.data());
   };
   int ivals[3] = {0, 0, 0};
-  double dvals[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double dvals[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
     utils::sfread(FLERR, ivals, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, dvals, sizeof(double), 7, fp, nullptr, error);
+    utils::sfread(FLERR, dvals, sizeof(double), 8, fp, nullptr, error);
   }
   MPI_Bcast(ivals, 3, MPI_INT, 0, world);
-  MPI_Bcast(dvals, 7, MPI_DOUBLE, 0, world);
+  MPI_Bcast(dvals, 8, MPI_DOUBLE, 0, world);
   visc_request = ivals[0];
   bnd_mode = ivals[1];
   iface_mode = ivals[2];
@@ -1249,6 +1271,7 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
   gvec[2] = dvals[3];
   stab_beta = dvals[4];
   repulsion.set(dvals[5], dvals[6]);
+  diff_delta = dvals[7];
   bnd_group = read_string();
   rep_group = read_string();
 }

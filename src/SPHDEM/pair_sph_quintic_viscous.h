@@ -109,8 +109,12 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   // other-viscosity neighbours (ngrad = 2 dim^2 + 1)
   int iface_mode;
   std::vector<double> same_visc;    // (ntypes+1)^2: 1 where the two types' mu are equal
-  int comm_stage;                   // which array pack_*_comm moves
-  int layout_have;                  // which per-atom arrays grow_peratom() made (options, threads)
+  // density_diffusion keyword: delta of delta-SPH (0: off, the paper's continuity equation) and
+  // its per type pair coefficient D = 2 delta h_ij (c0_i + c0_j)/2, (ntypes+1)^2
+  double diff_delta;
+  std::vector<double> diffc;
+  int comm_stage;     // which array pack_*_comm moves
+  int layout_have;    // which per-atom arrays grow_peratom() made (options, threads)
 
   // the pairs and masses the SPH passes see: the whole neighbour list and the atoms' masses here;
   // pair sph-dem/coupled narrows both
@@ -176,7 +180,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   void strain_rate_loop(const double *const *, int, int, double *);
   template <int DIM> void renormalise_interface();
   template <int DIM> void stress_loop(int, int);
-  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM>
+  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
   void eval(const double *const *, int, int, double **, double *);
 };
 

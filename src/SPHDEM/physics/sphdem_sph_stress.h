@@ -164,6 +164,24 @@ inline void velgrad_residual(double *res, const double *vij, const double *Gi, c
   if (DIM == 2) res[2] = 0.0;
 }
 
+/* ----------------------------------------------------------------------
+   Density diffusion (delta-SPH, Molteni & Colagrossi 2009, Comput. Phys. Commun. 180, 861; an
+   SPHDEM extension, pair_style keyword density_diffusion delta; off in the paper's form). The
+   continuity equation (eq. 7) gets the term
+
+     drho_i/dt += delta h c0 sum_j psi_ij . grad_i W_ij V_j,   psi_ij = 2 (rho_j - rho_i) x_ji / r^2
+
+   which with grad_i W_ij = x_ij (1/r) dW/dr is  D (rho_j - rho_i) (-(1/r) dW/dr) V_j, D = 2 delta h
+   c0 (m^2/s): a diffusion of the density at the scale h, which smooths the particle-scale density
+   noise a moving interface leaves behind. delta = 0.1 is the usual value. Antisymmetric in i, j
+   (up to V_i vs V_j). Units: D (rho_j - rho_i) (1/r dW/dr) V_j in kg/m^3/s.
+------------------------------------------------------------------------- */
+
+inline double density_diffusion_pair(double D, double rho_i, double rho_j, double dW_over_r)
+{
+  return -D * (rho_j - rho_i) * dW_over_r;    // times V_j for i; the opposite times V_i for j
+}
+
 // S = sigma / rho^2 = (-p delta + mu eps) / rho^2
 template <int DIM>
 inline void stress_over_rhosq(double *S, double p, double mu, const double *eps, double rho)
