@@ -159,6 +159,16 @@ sphdem_deck_test(NAME inclusion_rigid_rotation DIR examples/inclusion INPUT in.r
   CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.02 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1
   LABELS "coupled;interface")
 
+# A bonded DEM disk settling through the fluid (issue 22): periodic square array, R = 4 dx, the
+# extrapolated boundary with density diffusion 0.1: terminal speed within 5% of the array's
+# (Sangani & Acrivos), no fluid particle inside the disk, density error below 1% (measured 0.8%,
+# 0.70%); at this coarse R the speed varies by 2% between the halves of the window (bound 5%; the
+# README gives R = 8 dx)
+sphdem_deck_test(NAME settling DIR examples/settling INPUT in.settling
+  VARS Rdx 4 bnd adami ddiff 0.1 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.05 --tol-rho 0.01
+  LABELS "coupled;interface")
+
 # a fluid column on a bonded DEM plate (DEM-type coupling): no penetration, the wall carries
 # plate + fluid within 1%, interior pressure gradient within 3% of rho0 g
 sphdem_deck_test(NAME column_on_plate DIR examples/column_on_plate INPUT in.column_on_plate

@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""Settling-disk benchmark over resolutions, boundary treatments and density diffusion.
+
+    sweep.py --out DIR [--Rdx 4 8] [--cases adami:0 adami:0.1 paper:0 paper:0.1] [--jobs 2]
+             [--lmp build/lmp]
+
+Each case is bnd:delta (the SPH-type boundary of the disk's particles, and the pair style's
+density_diffusion delta; 0 = the paper's continuity equation). Runs in.settling for every case
+and R/dx, checks each with check_settling.py and writes DIR/settling.csv: bnd, delta, R/dx,
+U/U0 (U0 the periodic-array terminal speed), steadiness, largest density error, fluid particles
+inside the disk, diameters fallen, wall time.
+"""
+import argparse
+import concurrent.futures as cf
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import check_settling  # noqa: E402
+
+
+def run_one(job):
+    lmp, out, case, Rdx = job
+    bnd, delta = case.split(':')
+    d = os.path.join(out, f'{bnd}_d{delta}_R{Rdx}')
+    os.makedirs(d, exist_ok=True)
+    t0 = time.time()
+    subprocess.run([lmp, '-in', os.path.join(HERE, 'in.settling'), '-var', 'Rdx', str(Rdx), '-var', 'bnd', bnd,
+                    '-var', 'ddiff', delta, '-log', 'log.lammps', '-screen', 'none'], cwd=d, check=True,
+                   env=dict(os.environ, OMP_NUM_THREADS='1'))
+    r = check_settling.measure(d)
+    r.update(bnd=bnd, delta=delta, Rdx=Rdx, wall=time.time() - t0)
+    return r
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--out', required=True)
+    ap.add_argument('--Rdx', type=int, nargs='+', default=[4, 8])
+    ap.add_argument('--cases', nargs='+', default=['adami:0', 'adami:0.1', 'paper:0', 'paper:0.1'])
+    ap.add_argument('--jobs', type=int, default=2)
+    ap.add_argument('--lmp', default=os.path.join(HERE, '..', '..', 'build', 'lmp'))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), c, R) for R in sorted(a.Rdx, reverse=True)
+            for c in a.cases]
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        rows = list(ex.map(run_one, jobs))
+    rows.sort(key=lambda r: (a.cases.index(f"{r['bnd']}:{r['delta']}"), r['Rdx']))
+    with open(os.path.join(a.out, 'settling.csv'), 'w') as fh:
+        fh.write('bnd,delta,Rdx,U_over_U0,steady,max_density_error,fluid_inside,diameters_fallen,wall_s\n')
+        for r in rows:
+            fh.write(f"{r['bnd']},{r['delta']},{r['Rdx']},{r['u']:.6g},{r['steady']:.6g},{r['rho']:.6g},"
+                     f"{r['inside']},{r['fallen']:.3g},{r['wall']:.1f}\n")
+    print(f"{'bnd':6} {'delta':>5} {'R/dx':>4} {'U/U0':>7} {'steady':>7} {'rho err':>8} {'inside':>6} {'fallen':>6} {'s':>6}")
+    for r in rows:
+        print(f"{r['bnd']:6} {r['delta']:>5} {r['Rdx']:4d} {r['u']:7.4f} {r['steady']:7.4f} {r['rho']:8.4f} "
+              f"{r['inside']:6d} {r['fallen']:6.1f} {r['wall']:6.1f}")
+
+
+if __name__ == '__main__':
+    main()
