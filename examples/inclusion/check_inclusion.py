@@ -28,19 +28,12 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
 import analytic  # noqa: E402
+import sphdem  # noqa: E402
 
 
-def read_dump(path):
-    with open(path) as f:
-        lines = f.readlines()
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    d = np.loadtxt(lines[9:9 + n], ndmin=2)
-    return dict(zip(cols, d.T))
-
-
-def measure(rundir):
+def read_meta(rundir):
     w = open(os.path.join(rundir, 'inclusion_meta.dat')).read().split()
     meta = {}
     for k, v in zip(w[0::2], w[1::2]):
@@ -48,76 +41,65 @@ def measure(rundir):
             meta[k] = float(v)
         except ValueError:
             meta[k] = v
-    if meta.get('flow') == 'simple':
-        return measure_simple(rundir, meta)
-    D = read_dump(os.path.join(rundir, 'inclusion_final.dump'))
+    return meta
+
+
+def measure(rundir):
+    """The disk's own motion (strain rate, or rotation in simple shear) and the matrix fields
+    against analytic.py; one dict for both decks and both flows."""
+    meta = read_meta(rundir)
+    D = sphdem.read_dump(os.path.join(rundir, 'inclusion_final.dump'))[-1]
     e, R, mum, mui = meta['e'], meta['R'], meta['mu_m'], meta['mu_i']
     h = R / meta['Rdx']
-    x, y, typ = D['x'], D['y'], D['type'].astype(int)
+    x, y, typ = D['x'], D['y'], D['type']
     r = np.hypot(x, y)
+    r2 = np.maximum(r * r, 1e-300)
     c = analytic.coefficients(e, R, mum, mui)
-    # the inclusion's strain rate: affine fit inside R - h
-    s = (typ == 2) & (r < R - h)
-    A = np.c_[np.ones(s.sum()), x[s], y[s]]
-    gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
-    gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
-    rate = 0.5 * (gx[1] - gy[2])
-    rate_rel = rate / c['e_in'] if abs(c['e_in']) > 1e-9 * e else float('nan')
-    rigid_strain = rate / e    # for a rigid disk (in.rigid_inclusion): its own strain rate over e
-    # fields away from the interface
-    f = (typ != 3) & (np.abs(r - R) > h)
-    vxa, vya = analytic.velocity(x, y, e, R, mum, mui)
-    L2v = np.sqrt(((D['vx'] - vxa) ** 2 + (D['vy'] - vya) ** 2)[f].sum() / (vxa ** 2 + vya ** 2)[f].sum())
-    B, rho0, P0 = meta['B'], meta['rho0'], meta['P0']
-    p = B * ((D['c_rho'] / rho0) ** 7 - 1.0) - P0
-    pa = analytic.pressure(x, y, e, R, mum, mui)
-    # a rigid (DEM) disk's particles carry boundary values, not a fluid pressure: the matrix only
-    fp = f & (typ == 1) if 'coupling' in meta else f
+    res = dict(meta=meta, D=D)
+    if meta.get('flow') == 'simple':
+        # a free rigid disk in simple shear (gdot y, 0): its rigid motion about its centroid, the
+        # rotation over Jeffery's -gdot/2, and its own strain rate over gdot/2
+        gdot = 2 * e
+        s = typ == 2
+        xc, yc = x[s].mean(), y[s].mean()
+        dxs, dys = x[s] - xc, y[s] - yc
+        vxs, vys = D['vx'][s] - D['vx'][s].mean(), D['vy'][s] - D['vy'][s].mean()
+        omega = float((dxs * vys - dys * vxs).sum() / (dxs * dxs + dys * dys).sum())
+        A = np.c_[np.ones(s.sum()), dxs, dys]
+        gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
+        gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
+        res.update(rate_rel=omega / (-0.5 * gdot), omega=omega,
+                   strain_rel=np.hypot(gx[1] - gy[2], gx[2] + gy[1]) / 2 / e, drift=float(np.hypot(xc, yc) / h))
+        vxa, vya = analytic.velocity_simple(x, y, gdot, R, mum, mui)
+        pa = analytic.pressure_simple(x, y, gdot, R, mum, mui)
+        cos2 = 2 * x * y / r2                     # cos 2theta' in the frame turned by 45 degrees
+        fv = fp = (typ == 1) & (r > R + h)
+    else:
+        # the inclusion's strain rate: affine fit inside R - h
+        s = (typ == 2) & (r < R - h)
+        A = np.c_[np.ones(s.sum()), x[s], y[s]]
+        gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
+        gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
+        rate = 0.5 * (gx[1] - gy[2])
+        res.update(rate_rel=rate / c['e_in'] if abs(c['e_in']) > 1e-9 * e else float('nan'),
+                   strain_rel=rate / e)   # for a rigid disk (in.rigid_inclusion): its own strain rate over e
+        vxa, vya = analytic.velocity(x, y, e, R, mum, mui)
+        pa = analytic.pressure(x, y, e, R, mum, mui)
+        cos2 = (x * x - y * y) / r2
+        fv = (typ != 3) & (np.abs(r - R) > h)
+        # a rigid (DEM) disk's particles carry boundary values, not a fluid pressure: the matrix only
+        fp = fv & (typ == 1) if 'coupling' in meta else fv
+    # the fields away from the interface; the pressure from each particle's density (Tait law)
+    p = meta['B'] * ((D['c_rho'] / meta['rho0']) ** 7 - 1.0) - meta['P0']
+    L2v = np.sqrt(((D['vx'] - vxa) ** 2 + (D['vy'] - vya) ** 2)[fv].sum() / (vxa ** 2 + vya ** 2)[fv].sum())
     L2p = np.sqrt(((p - pa) ** 2)[fp].sum() / (pa ** 2)[fp].sum()) if abs(c['lam']) > 1e-12 else float('nan')
     ring = (typ == 1) & (r > R + h) & (r < R + 3 * h)
-    cos2 = (x * x - y * y) / np.maximum(r * r, 1e-300)
     basis = (R / r[ring]) ** 2 * cos2[ring]
     amp = float(basis @ p[ring] / (basis @ basis))
     amp_a = 4 * mum * c['C'] / (R * R)
-    return dict(meta=meta, rate_rel=rate_rel, strain_rel=rigid_strain, L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a,
-                amp_rel=amp / amp_a if amp_a != 0 else float('nan'), n_in=int(s.sum()), D=D, p=p, pa=pa,
-                vxa=vxa, vya=vya)
-
-
-def measure_simple(rundir, meta):
-    """A free rigid disk (type 2) in simple shear (gdot y, 0): its rotation rate (least-squares
-    rigid motion of its particles about their centroid) over Jeffery's -gdot/2, its strain rate
-    over gdot/2, and the matrix fields against analytic.velocity_simple / pressure_simple."""
-    D = read_dump(os.path.join(rundir, 'inclusion_final.dump'))
-    e, R, mum = meta['e'], meta['R'], meta['mu_m']
-    mui = meta['mu_i']
-    gdot = 2 * e
-    h = R / meta['Rdx']
-    x, y, typ = D['x'], D['y'], D['type'].astype(int)
-    r = np.hypot(x, y)
-    s = typ == 2
-    xc, yc = x[s].mean(), y[s].mean()
-    dxs, dys = x[s] - xc, y[s] - yc
-    vxs, vys = D['vx'][s] - D['vx'][s].mean(), D['vy'][s] - D['vy'][s].mean()
-    omega = float((dxs * vys - dys * vxs).sum() / (dxs * dxs + dys * dys).sum())
-    A = np.c_[np.ones(s.sum()), dxs, dys]
-    gx = np.linalg.lstsq(A, D['vx'][s], rcond=None)[0]
-    gy = np.linalg.lstsq(A, D['vy'][s], rcond=None)[0]
-    strain = np.hypot(gx[1] - gy[2], gx[2] + gy[1]) / 2      # the disk's own strain rate
-    f = (typ == 1) & (r > R + h)
-    vxa, vya = analytic.velocity_simple(x, y, gdot, R, mum, mui)
-    L2v = np.sqrt(((D['vx'] - vxa) ** 2 + (D['vy'] - vya) ** 2)[f].sum() / (vxa ** 2 + vya ** 2)[f].sum())
-    p = meta['B'] * ((D['c_rho'] / meta['rho0']) ** 7 - 1.0) - meta['P0']
-    pa = analytic.pressure_simple(x, y, gdot, R, mum, mui)
-    L2p = np.sqrt(((p - pa) ** 2)[f].sum() / (pa ** 2)[f].sum())
-    ring = (typ == 1) & (r > R + h) & (r < R + 3 * h)
-    basis = (R / r[ring]) ** 2 * (2 * x[ring] * y[ring] / r[ring] ** 2)
-    amp = float(basis @ p[ring] / (basis @ basis))
-    c = analytic.coefficients(e, R, mum, mui)
-    amp_a = 4 * mum * c['C'] / (R * R)
-    return dict(meta=meta, rate_rel=omega / (-0.5 * gdot), omega=omega, strain_rel=strain / e, L2v=L2v,
-                L2p=L2p, amp=amp, amp_a=amp_a, amp_rel=amp / amp_a, n_in=int(s.sum()), D=D, p=p, pa=pa,
-                vxa=vxa, vya=vya, drift=float(np.hypot(xc, yc) / h))
+    res.update(L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a, amp_rel=amp / amp_a if amp_a != 0 else float('nan'),
+               n_in=int(s.sum()), p=p, pa=pa, vxa=vxa, vya=vya)
+    return res
 
 
 def draw_map(path, res, dpi=60):

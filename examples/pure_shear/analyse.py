@@ -30,6 +30,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'python'))
+import sphdem  # noqa: E402
+
 
 def analyse(path, window=0.5):
     meta = {}
@@ -55,27 +58,12 @@ def analyse(path, window=0.5):
                 volrate=rxx + ryy)
 
 
-def read_dump(path):
-    """One LAMMPS text dump: (step, {column: array})."""
-    with open(path) as f:
-        lines = f.readlines()
-    step = int(lines[1])
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    d = np.loadtxt(lines[9:9 + n], ndmin=2)
-    return step, dict(zip(cols, d.T))
-
-
-def field_files(rundir):
-    """The run's ps_field.STEP.dump snapshots, sorted by step."""
-    out = []
-    for name in os.listdir(rundir):
-        if name.startswith('ps_field.') and name.endswith('.dump'):
-            try:
-                out.append((int(name[len('ps_field.'):-len('.dump')]), os.path.join(rundir, name)))
-            except ValueError:
-                pass
-    return [p for _, p in sorted(out)]
+def field_frames(rundir):
+    """The run's snapshots ps_field.STEP.dump (sphdem frames, in step order); [] if none."""
+    try:
+        return sphdem.read_dump(os.path.join(rundir, 'ps_field.*.dump'))
+    except FileNotFoundError:
+        return []
 
 
 def interior_snapshot(D, frac=0.5, fluid_type=1):
@@ -96,11 +84,8 @@ def interior_snapshot(D, frac=0.5, fluid_type=1):
 
 def interior(rundir, steps_from, frac=0.5):
     """Means over the snapshots at steps >= steps_from (the steady window)."""
-    rows = []
-    for path in field_files(rundir):
-        step, D = read_dump(path)
-        if step >= steps_from and step > 0:
-            rows.append(interior_snapshot(D, frac))
+    rows = [interior_snapshot(D, frac) for D in field_frames(rundir)
+            if D.timestep >= steps_from and D.timestep > 0]
     if not rows:
         raise SystemExit(f'analyse.py --fields: no ps_field.*.dump in the steady window in {rundir} '
                          '(run the deck with -var fields K)')

@@ -52,10 +52,11 @@ def main():
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
     fig, ax = plt.subplots(len(a.runs), 4, figsize=(17, 4.2 * len(a.runs)), squeeze=False)
     for k, (run, lab) in enumerate(zip(a.runs, labels)):
-        files = analyse.field_files(run)
-        if not files:
+        frames = analyse.field_frames(run)
+        if not frames:
             raise SystemExit(f'fieldmap.py: no ps_field.*.dump in {run} (run with -var fields K)')
-        step, D = analyse.read_dump(files[-1])
+        D = frames[-1]
+        step = D.timestep
         f = D['type'] == 1
         x = np.c_[D['x'][f], D['y'][f]]
         v = np.c_[D['vx'][f], D['vy'][f]]
