@@ -1007,6 +1007,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const double *const S = sfac;
   const double *const muv = mu.data();
   const double *const Dd = diffc.data();
+  const double *const rhov = atom->rho;    // density diffusion: the densities themselves
 
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
@@ -1020,6 +1021,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
     const double *const Si = S + (size_t) i * NR;
     const double irhoi = Si[NC], mi = Si[NC + 1];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
+    const double *const Ddi = Dd + (size_t) itype * ntp1;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
     // with full viscosity the strain-rate pass left the pairs inside the cutoff and their kernel
     // gradients (pair_j, pair_w); otherwise the neighbour list and the kernel here
@@ -1087,8 +1089,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
       drhoi += mj * vdotg;
       double dd = 0.0;
       if (DIFF) {
-        dd = SPHDEM::density_diffusion_pair(Dd[(size_t) itype * ntp1 + jtype], 1.0 / irhoi,
-                                            1.0 / Sj[NC], dWr);
+        dd = SPHDEM::density_diffusion_pair(Ddi[jtype], rhov[i], rhov[j], dWr);
         drhoi += dd * mj * Sj[NC];    // V_j = m_j / rho_j
       }
       if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
