@@ -97,7 +97,7 @@ set(_lmp_opts
   -DLAMMPS_SIZES=smallbig
   -DLAMMPS_EXCEPTIONS=ON
   -DWITH_JPEG=OFF -DWITH_PNG=OFF -DWITH_FFMPEG=OFF -DWITH_CURL=OFF
-  -DPKG_PLUGIN=ON -DPKG_OPENMP=ON -DPKG_SPH=ON -DPKG_RHEO=ON -DPKG_BPM=ON
+  -DPKG_PLUGIN=ON -DPKG_OPENMP=ON -DPKG_SPH=ON -DPKG_RHEO=ON -DPKG_BPM=ON -DPKG_RIGID=ON
   # RHEO calls LAPACK but LAMMPS 4 Jul 2026 does not link it into liblammps; this hook,
   # run after LAMMPS's own CMakeLists, adds the LAPACK libraries LAMMPS found. It is copied
   # into the cache under its content hash, so the key (and the cached build) does not depend

@@ -146,16 +146,22 @@ sphdem_deck_test(NAME inclusion_soft_plain DIR examples/inclusion INPUT in.visco
   CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.03 --tol-v 0.05 --tol-p 0.15
   LABELS "sph;interface")
 
-# Rigid inclusion (issue 22): a bonded DEM disk, SPH-type coupling. Pure shear (R = 10 dx, extrapolated
+# Rigid inclusion (issue 22): a bonded DEM disk, R = 10 dx. Pure shear (SPH-type, extrapolated
 # boundary): the disk does not deform (below 1% of e), the matrix fields within 5% (v) and 15% (p),
-# the surface pressure amplitude within 10% of 4 mu_m e. Simple shear (R = 20 dx, the paper's
-# boundary): the free disk rotates at Jeffery's gdot/2 within 2% (measured 1.1%), amplitude within 10%
+# the surface pressure amplitude within 10% of 4 mu_m e. Simple shear: the free disk rotates at
+# Jeffery's gdot/2 within 2% with SPH-type coupling and the mirror about the disk's own motion
+# (motion linear; measured 0.25%) and with DEM-type coupling and the ESyS dashpot A = 3 mu_m
+# (measured 0.06%; its fields within 5% and 15%, measured 4.1% and 8.9%)
 sphdem_deck_test(NAME inclusion_rigid_pure DIR examples/inclusion INPUT in.rigid_inclusion
   VARS Rdx 10 flow pure coupling sph bnd adami ALLOW_WARNINGS
   CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rigid 0.01 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1
   LABELS "coupled;interface")
 sphdem_deck_test(NAME inclusion_rigid_rotation DIR examples/inclusion INPUT in.rigid_inclusion
-  VARS Rdx 20 flow simple coupling sph bnd paper ALLOW_WARNINGS
+  VARS Rdx 10 flow simple coupling sph bnd linear ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.02 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1
+  LABELS "coupled;interface")
+sphdem_deck_test(NAME inclusion_rigid_rotation_dem DIR examples/inclusion INPUT in.rigid_inclusion
+  VARS Rdx 10 flow simple coupling dem cdamp damp cdval 3000 ALLOW_WARNINGS
   CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.02 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1
   LABELS "coupled;interface")
 

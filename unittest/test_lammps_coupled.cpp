@@ -3,8 +3,13 @@
 
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "force.h"
+#include "pair.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -98,4 +103,64 @@ TEST(Coupled, BadInputGivesClearErrors)
   auto cmds = mixed_box("sph", "on");
   cmds[22] = "pair_coeff 2 2 sph-dem/coupled 1000 10 1.0 1e-3 virtual mass -1";
   EXPECT_NE(error_of(cmds).find("SPH mass must be > 0"), std::string::npos);
+}
+
+// boundary adami ... motion linear (the SPHDEM extension for moving solids): fluid and a solid
+// disk of boundary particles in one rigid rotation. The mirror about the solid's own linear
+// velocity field gives the fluid's neighbours of the disk exactly the rigid field, so the
+// fluid next to the disk has no strain rate; Adami's mirror about each particle's own velocity
+// (motion particle) gives it a spurious shear of the order of omega. (The fit's regularisation,
+// 1e-9 of the trace, biases the linear case by a few 1e-9 omega.)
+namespace {
+double rotation_strain(const std::string &style, const std::string &motion,
+                       const std::string &newton)
+{
+  const bool coupled = (style == "coupled");
+  const double omega = 10.0, R = 5e-3, dx = 1e-3;
+  Lammps L;
+  L.cmds({"units si", "dimension 2", coupled ? "atom_style hybrid sphere sph" : "atom_style sph",
+          "atom_modify map array", "newton " + newton, "boundary f f p", "comm_modify vel yes",
+          "neighbor 3e-4 bin", "region box block -16e-3 16e-3 -16e-3 16e-3 -5e-4 5e-4",
+          "create_box 2 box", "lattice sq 1e-3 origin 0.5 0.5 0", "create_atoms 1 box",
+          fmt::format("variable in atom x*x+y*y<{}", R * R), "group disk variable in",
+          "set group disk type 2", "group fluid type 1", "set group all sph/rho 1000",
+          fmt::format("variable vx atom {}*y", -omega),
+          fmt::format("variable vy atom {}*x", omega)});
+  const std::string bnd = "boundary adami disk motion " + motion;
+  if (coupled) {
+    L.cmds({"set group all diameter 1e-3", "set group all mass 1e-3",
+            "pair_style sph-dem/coupled viscosity full " + bnd, "pair_coeff 1 1 1000 10 1.0 1e-3",
+            "pair_coeff 2 2 1000 10 1.0 1e-3 virtual mass 1e-3", "pair_coeff 1 2 sph"});
+  } else {
+    L.cmds({"mass * 1e-3", "pair_style sph/quintic/viscous viscosity full " + bnd,
+            "pair_coeff * * 1000 10 1.0 1e-3"});
+  }
+  L.cmd("velocity all set v_vx v_vy 0.0");
+  L.cmd("run 0 post no");
+  int ncol = -1;
+  auto eps = (double **) L.lmp->force->pair->extract_peratom("strain_rate", ncol);
+  EXPECT_NE(eps, nullptr);
+  if (!eps) return -1.0;
+  double **x = L.atom()->x;
+  const int *type = L.atom()->type;
+  double worst = 0.0;
+  int n = 0;
+  for (int i = 0; i < L.atom()->nlocal; i++) {
+    const double r = std::sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]);
+    if (type[i] != 1 || r > R + 3 * dx) continue;    // the fluid within a cutoff of the disk
+    for (int c = 0; c < ncol; c++) worst = std::max(worst, std::fabs(eps[i][c]));
+    n++;
+  }
+  EXPECT_GT(n, 60);
+  return worst / omega;
+}
+}    // namespace
+
+TEST(Coupled, AdamiMotionLinearFollowsRigidRotation)
+{
+  for (const char *style : {"coupled", "sph"})
+    for (const char *newton : {"on", "off"}) {
+      EXPECT_LT(rotation_strain(style, "linear", newton), 1e-7) << style << " newton " << newton;
+      EXPECT_GT(rotation_strain(style, "particle", newton), 1e-2) << style << " newton " << newton;
+    }
 }

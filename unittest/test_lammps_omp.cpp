@@ -213,6 +213,30 @@ TEST(OMP, DensityDiffusionNewtonOnAndOff)
   }
 }
 
+// boundary adami ... motion linear: the walls' least-squares velocity field (a pass over the wall
+// pairs and 15 more sums per wall particle); the walls get a velocity that varies along them, so
+// that the fit and the shifted mirror act. Threads against serial, newton on against off, 2D and
+// 3D, and the option changes the result
+TEST(OMP, AdamiMotionLinear)
+{
+  const std::vector<std::string> moving = {"variable wv atom 0.004*sin(62800.0*x)",
+                                           "velocity wall set v_wv 0.0 0.0 units box"};
+  const std::string kw = "viscosity full boundary adami wall motion linear gravity 50.0 0 0";
+  const State on = run(Opts{kw, "on", 2, false}, false, moving);
+  expect_same(on, run(Opts{kw, "on", 2, false}, true, moving), TOL);
+  const State off = run(Opts{kw, "off", 2, false}, false, moving);
+  expect_same(off, run(Opts{kw, "off", 2, false}, true, moving), TOL);
+  expect_same(on, off, TOL);
+  const State point = run(
+      Opts{"viscosity full boundary adami wall gravity 50.0 0 0", "on", 2, false}, false, moving);
+  double dv = 0.0;
+  for (const auto &p : on.a)
+    for (int k = 3; k < 6; k++) dv = std::max(dv, std::fabs(p.second[k] - point.a.at(p.first)[k]));
+  EXPECT_GT(dv, 1.0e-9);    // measured 6.8e-9 m/s in 40 steps; round-off is TOL * 0.01 = 1e-12
+  const Opts o3{"boundary adami wall motion linear gravity 50.0 0 0", "on", 3, false};
+  expect_same(run(o3, false, moving), run(o3, true, moving), TOL);
+}
+
 // with one viscosity everywhere the onesided form changes nothing: bit for bit the plain form
 TEST(OMP, OnesidedWithoutJumpIsPlain)
 {

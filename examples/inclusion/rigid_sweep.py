@@ -6,7 +6,7 @@ coupling modes and boundary treatments.
                    [--jobs 2] [--lmp build/lmp]
 
 Each case is flow:coupling:opt: flow pure|simple, coupling sph|dem; opt is the boundary
-treatment adami|paper for sph, and the fluid-disk dashpot for dem: zetaZ (the normal ratio form,
+treatment adami|linear|paper for sph, and the fluid-disk dashpot for dem: zetaZ (the normal ratio form,
 damping ratio Z) or dampA (the ESyS dashpot on the full relative velocity, coefficient A Pa s). Runs in.rigid_inclusion for every case and R/dx, checks each with
 check_inclusion.py and writes DIR/rigid.csv: flow, coupling, bnd, R/dx, rotation rate over
 -gdot/2 (simple shear) or the disk's strain rate over e (pure shear), L2 v, L2 p (matrix, farther
@@ -23,8 +23,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import check_inclusion  # noqa: E402
 
-DEFAULT = ['simple:sph:adami', 'simple:sph:paper', 'simple:dem:zeta0.5', 'simple:dem:damp1000',
-           'pure:sph:adami', 'pure:sph:paper', 'pure:dem:zeta0.5', 'pure:dem:damp1000']
+DEFAULT = ['simple:sph:adami', 'simple:sph:linear', 'simple:sph:paper', 'simple:dem:zeta0.5',
+           'simple:dem:damp1000', 'simple:dem:damp2000', 'simple:dem:damp3000', 'pure:sph:adami',
+           'pure:sph:linear', 'pure:sph:paper', 'pure:dem:zeta0.5', 'pure:dem:damp1000',
+           'pure:dem:damp3000']
 
 
 def run_one(job):

@@ -282,6 +282,31 @@ void PairSPHDEMCoupled::filter_lists()
     nd += cd;
   }
   dem_off[dem_inum] = nd;
+
+  // motion linear: the solid's own pairs (two virtual particles have no SPH pair)
+  sol_ilist.clear();
+  if (bnd_mode == BND_ADAMI && bnd_linear) {
+    const int *mask = atom->mask;
+    const int bbit = bnd_groupbit;
+    sol_pairs.clear();
+    sol_num.assign(nmaxatom, 0);
+    sol_first.assign(nmaxatom, nullptr);
+    std::vector<int> start(inum, 0);
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      start[ii] = (int) sol_pairs.size();
+      if (!(mask[i] & bbit)) continue;
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (type[j] == type[i] && (mask[j] & bbit)) sol_pairs.push_back(jlist[jj]);
+      }
+      sol_num[i] = (int) sol_pairs.size() - start[ii];
+      if (sol_num[i]) sol_ilist.push_back(i);
+    }
+    // pointers once the vector has its final size
+    for (int ii = 0; ii < inum; ii++) sol_first[ilist[ii]] = sol_pairs.data() + start[ii];
+  }
 }
 
 void PairSPHDEMCoupled::select_pairs()
@@ -295,6 +320,10 @@ void PairSPHDEMCoupled::select_pairs()
   lv.ilist = sph_ilist.data();
   lv.numneigh = sph_num;
   lv.firstneigh = sph_first;
+  lv_solid.inum = (int) sol_ilist.size();
+  lv_solid.ilist = sol_ilist.data();
+  lv_solid.numneigh = sol_num.data();
+  lv_solid.firstneigh = sol_first.data();
 
   // SPH masses: a type's override (virtual DEM particles) or the atom's own mass
   bool any = false;

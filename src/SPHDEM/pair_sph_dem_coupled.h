@@ -50,6 +50,9 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   bool any_dem;                // some type pair has DEM-type coupling
   int *dem_ilist;              // the atoms with DEM-type pairs, and their pairs
   std::vector<int> dem_off;    // dem_pairs[dem_off[ii] .. dem_off[ii + 1]) of dem_ilist[ii]
+  // boundary adami ... motion linear: the pairs of two boundary particles of the same type
+  std::vector<int> sol_pairs, sol_num, sol_ilist;
+  std::vector<int *> sol_first;
   // per type pair: the contact law's coefficients (init_one), rows of a flat table
   std::vector<SPHDEM::ContactCoeff> ccoeff;
   std::vector<SPHDEM::ContactCoeff *> ccrow;

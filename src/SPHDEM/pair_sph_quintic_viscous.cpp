@@ -46,11 +46,12 @@ struct vec3 {
 
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
-    bnd_mode(BND_PAPER), bnd_groupbit(0), rep_groupbit(0), ordered(0), sorted_build(-1),
-    hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr), sfac(nullptr), vol(nullptr),
-    pressure(nullptr), veff(nullptr), bsum(nullptr), ncomp(6), ngrad(9), stab_beta(0.0),
-    iface_mode(IFACE_PLAIN), comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1), maxpair_i(0),
-    maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
+    bnd_mode(BND_PAPER), bnd_groupbit(0), bnd_linear(0), rep_groupbit(0), ordered(0),
+    sorted_build(-1), hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr), sfac(nullptr),
+    vol(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ssum(nullptr), ncomp(6),
+    ngrad(9), stab_beta(0.0), iface_mode(IFACE_PLAIN), comm_stage(COMM_EPS), layout_have(-1),
+    nthr_alloc(1), maxpair_i(0), maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr),
+    pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -76,6 +77,7 @@ PairSPHQuinticViscous::~PairSPHQuinticViscous()
   memory->destroy(pressure);
   memory->destroy(veff);
   memory->destroy(bsum);
+  memory->destroy(ssum);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -116,7 +118,8 @@ PairSPHQuinticViscous *PairSPHQuinticViscous::find(LAMMPS *lmp)
 
 /* ----------------------------------------------------------------------
    pair_style sph/quintic/viscous [viscosity full|morris] [trace value]
-                                  [boundary paper|adami group-ID] [gravity gx gy gz]
+                                  [boundary paper|adami group-ID [motion particle|linear]]
+                                  [gravity gx gy gz]
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::settings(int narg, char **arg)
@@ -125,6 +128,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   trace_factor = 2.0 / 3.0;
   bnd_mode = BND_PAPER;
   bnd_group.clear();
+  bnd_linear = 0;
   stab_beta = STAB_DEFAULT;
   iface_mode = IFACE_PLAIN;
   diff_delta = 0.0;
@@ -172,6 +176,21 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
         bnd_mode = BND_ADAMI;
         bnd_group = arg[iarg + 2];
         iarg += 3;
+        if (iarg < narg && strcmp(arg[iarg], "motion") == 0) {
+          if (iarg + 2 > narg)
+            utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous boundary adami motion",
+                                    error);
+          if (strcmp(arg[iarg + 1], "particle") == 0)
+            bnd_linear = 0;
+          else if (strcmp(arg[iarg + 1], "linear") == 0)
+            bnd_linear = 1;
+          else
+            error->all(FLERR, iarg + 1,
+                       "Unknown pair_style sph/quintic/viscous boundary adami motion {}: use "
+                       "particle or linear",
+                       arg[iarg + 1]);
+          iarg += 2;
+        }
       } else {
         error->all(
             FLERR, iarg + 1,
@@ -348,7 +367,10 @@ void PairSPHQuinticViscous::init_style()
                  bnd_group);
     bnd_groupbit = group->bitmask[igroup];
     comm_forward = MAX(comm_forward, 4);
-    comm_reverse = MAX(comm_reverse, SPHDEM::AdamiBoundary::NSUM);
+    comm_reverse =
+        MAX(comm_reverse,
+            bnd_linear ? SPHDEM::AdamiMovingSolid::NSUM + SPHDEM::AdamiMovingSolid::NSOLID
+                       : SPHDEM::AdamiBoundary::NSUM);
   }
   rep_groupbit = 0;
   if (!rep_group.empty()) {
@@ -432,8 +454,9 @@ void PairSPHQuinticViscous::grow_peratom()
   // sums without boundary adami
   const bool full = full_viscosity();
   const bool adami = (bnd_mode == BND_ADAMI);
-  const int layout =
-      (full ? 1 : 0) | (adami ? 2 : 0) | (dim << 2) | (ngrad << 4) | (nthr_alloc << 10);
+  const bool linear = adami && bnd_linear;
+  const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (linear ? 4 : 0) | (dim << 3) |
+      (ngrad << 5) | (nthr_alloc << 11);
   if (atom->nmax <= nmax && layout == layout_have) return;
   nmax = atom->nmax;
   layout_have = layout;
@@ -444,14 +467,17 @@ void PairSPHQuinticViscous::grow_peratom()
   memory->destroy(pressure);
   memory->destroy(veff);
   memory->destroy(bsum);
+  memory->destroy(ssum);
   if (full) {
     memory->create(eps, nmax, ncomp, "pair:eps");
     memory->create(gradv, nmax * nthr_alloc, ngrad, "pair:gradv");
   }
   if (adami) {
     memory->create(veff, nmax, 3, "pair:veff");
-    memory->create(bsum, nmax * nthr_alloc, SPHDEM::AdamiBoundary::NSUM, "pair:bsum");
+    memory->create(bsum, nmax * nthr_alloc, nsum_boundary(), "pair:bsum");
   }
+  if (linear)
+    memory->create(ssum, nmax * nthr_alloc, SPHDEM::AdamiMovingSolid::NSOLID, "pair:ssum");
   memory->create(sfac, (bigint) nmax * ((full ? ncomp : 1) + 2), "pair:sfac");
   if (full) memory->create(vol, nmax, "pair:vol");
   memory->create(pressure, nmax, "pair:pressure");
@@ -467,6 +493,7 @@ void PairSPHQuinticViscous::select_pairs()
   lv.numneigh = list->numneigh;
   lv.firstneigh = list->firstneigh;
   pmass = atom->rmass;
+  lv_solid = lv;
 }
 
 /* ----------------------------------------------------------------------
@@ -514,6 +541,10 @@ double **PairSPHQuinticViscous::pass_array(const Pass &p, int &ncol) const
     ncol = nsum_boundary();
     return bsum;
   }
+  if (p.array == ARRAY_SSUM) {
+    ncol = SPHDEM::AdamiMovingSolid::NSOLID;
+    return ssum;
+  }
   ncol = ngrad;
   return gradv;
 }
@@ -538,6 +569,16 @@ void PairSPHQuinticViscous::build_passes()
     passes.push_back({RANGE_NALL, ACC_NONE, [this](int a, int b, T) {
                         pressure_range(a, b);
                       }});
+    if (bnd_linear)
+      passes.push_back({RANGE_COUNT, ACC_ARRAY,
+                        [this](int a, int b, T t) {
+                          solid_range(a, b, t.acc);
+                        },
+                        nullptr,
+                        [this]() {
+                          return lv_solid.inum;
+                        },
+                        ARRAY_SSUM});
     passes.push_back({RANGE_LIST, ACC_ARRAY,
                       [this](int a, int b, T t) {
                         boundary_range(a, b, t.acc);
@@ -589,7 +630,7 @@ const double *const *PairSPHQuinticViscous::sum_velocities() const
 
 int PairSPHQuinticViscous::nsum_boundary() const
 {
-  return SPHDEM::AdamiBoundary::NSUM;
+  return bnd_linear ? SPHDEM::AdamiMovingSolid::NSUM : SPHDEM::AdamiBoundary::NSUM;
 }
 
 /* ----------------------------------------------------------------------
@@ -609,8 +650,17 @@ void PairSPHQuinticViscous::repulsion_range(int evflag_, int iifrom, int iito, d
 void PairSPHQuinticViscous::boundary_range(int iifrom, int iito, double *B)
 {
   SPHDEM::dispatch(
+      [&](auto NP, auto LIN) {
+        boundary_loop<NP(), LIN()>(iifrom, iito, B);
+      },
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(), Values<0, 1>{}, bnd_linear);
+}
+
+void PairSPHQuinticViscous::solid_range(int iifrom, int iito, double *S)
+{
+  SPHDEM::dispatch(
       [&](auto NP) {
-        boundary_loop<NP()>(iifrom, iito, B);
+        solid_loop<NP()>(iifrom, iito, S);
       },
       Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
 }
@@ -734,10 +784,10 @@ void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
    (veff) and density (atom->rho), sent to the ghosts
 ------------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR>
+template <int NEWTON_PAIR, int LINEAR>
 void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
 {
-  constexpr int NS = SPHDEM::AdamiBoundary::NSUM;
+  constexpr int NS = LINEAR ? SPHDEM::AdamiMovingSolid::NSUM : SPHDEM::AdamiBoundary::NSUM;
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
   const double *const rho = atom->rho;
@@ -770,10 +820,65 @@ void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
       if (rsq >= k.cutsq) continue;
       const double W = k.W(sqrt(rsq));
       const double gdr = gvec[0] * delx + gvec[1] * dely + gvec[2] * delz;    // g . (x_i - x_j)
-      if (ib)
+      if (ib) {
         SPHDEM::AdamiBoundary::add_fluid(B + (size_t) i * NS, W, v[j], pressure[j], rho[j], gdr);
-      else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
+        if (LINEAR) {
+          const double r[3] = {-delx, -dely, -delz};    // x_f - x_w
+          SPHDEM::AdamiMovingSolid::add_moment(B + (size_t) i * NS, W, r);
+        }
+      } else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
         SPHDEM::AdamiBoundary::add_fluid(B + (size_t) j * NS, W, v[i], pressure[i], rho[i], -gdr);
+        if (LINEAR) {
+          const double r[3] = {delx, dely, delz};
+          SPHDEM::AdamiMovingSolid::add_moment(B + (size_t) j * NS, W, r);
+        }
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 0a (boundary adami ... motion linear only): least-squares sums of the solid's velocity
+   field over the pairs of boundary particles of the same type into S (nall x NSOLID, zeroed by
+   the caller); the same kernel weights as the Shepard sums
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR>
+void PairSPHQuinticViscous::solid_loop(int iifrom, int iito, double *const S)
+{
+  constexpr int NS = SPHDEM::AdamiMovingSolid::NSOLID;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const QuinticKernel *const K = kern.data();
+  const int bbit = bnd_groupbit;
+
+  const int *const ilist = lv_solid.ilist;
+  const int *const numneigh = lv_solid.numneigh;
+  int **const firstneigh = lv_solid.firstneigh;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    if (!(mask[i] & bbit)) continue;
+    const int itype = type[i];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const QuinticKernel &k = K[(size_t) itype * ntp1 + itype];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (type[j] != itype || !(mask[j] & bbit)) continue;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= k.cutsq) continue;
+      const double W = k.W(sqrt(rsq));
+      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+      // the same products for j (d and dv both change sign)
+      SPHDEM::AdamiMovingSolid::add_solid(S + (size_t) i * NS, W, d, dv);
+      if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal))
+        SPHDEM::AdamiMovingSolid::add_solid(S + (size_t) j * NS, W, d, dv);
     }
   }
 }
@@ -794,7 +899,13 @@ void PairSPHQuinticViscous::boundary_extrapolate(int ifrom, int ito)
   for (int i = ifrom; i < ito; i++) {
     if (mask[i] & bbit) {
       double rhow;
-      SPHDEM::AdamiBoundary::finish(bsum[i], v[i], eos[type[i]], veff[i], rhow);
+      if (bnd_linear) {
+        double vwall[3];
+        SPHDEM::AdamiMovingSolid::wall_velocity(bsum[i], ssum[i], v[i], vwall);
+        SPHDEM::AdamiBoundary::finish(bsum[i], vwall, eos[type[i]], veff[i], rhow);
+      } else {
+        SPHDEM::AdamiBoundary::finish(bsum[i], v[i], eos[type[i]], veff[i], rhow);
+      }
       rho[i] = rhow;
     } else {
       veff[i][0] = v[i][0];
@@ -1158,9 +1269,12 @@ int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
-  const int nc = (comm_stage == COMM_BSUM) ? SPHDEM::AdamiBoundary::NSUM : ngrad;
-  for (int i = first; i < first + n; i++)
+  const int nc = (comm_stage == COMM_BSUM) ? nsum_boundary() : ngrad;
+  const int ns = (comm_stage == COMM_BSUM && bnd_linear) ? SPHDEM::AdamiMovingSolid::NSOLID : 0;
+  for (int i = first; i < first + n; i++) {
     for (int c = 0; c < nc; c++) buf[m++] = a[i][c];
+    for (int c = 0; c < ns; c++) buf[m++] = ssum[i][c];
+  }
   return m;
 }
 
@@ -1168,10 +1282,13 @@ void PairSPHQuinticViscous::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
   double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
-  const int nc = (comm_stage == COMM_BSUM) ? SPHDEM::AdamiBoundary::NSUM : ngrad;
+  const int nc = (comm_stage == COMM_BSUM) ? nsum_boundary() : ngrad;
+  const int ns = (comm_stage == COMM_BSUM && bnd_linear) ? SPHDEM::AdamiMovingSolid::NSOLID : 0;
   for (int k = 0; k < n; k++) {
     double *e = a[list_[k]];
     for (int c = 0; c < nc; c++) e[c] += buf[m++];
+    double *es = ns ? ssum[list_[k]] : nullptr;
+    for (int c = 0; c < ns; c++) es[c] += buf[m++];
   }
 }
 
@@ -1234,10 +1351,10 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
     fwrite(&n, sizeof(int), 1, fp);
     fwrite(str.c_str(), sizeof(char), n, fp);
   };
-  const int ivals[3] = {visc_request, bnd_mode, iface_mode};
+  const int ivals[4] = {visc_request, bnd_mode, iface_mode, bnd_linear};
   const double dvals[8] = {trace_factor, gvec[0],     gvec[1],      gvec[2],
                            stab_beta,    repulsion.D, repulsion.r0, diff_delta};
-  fwrite(ivals, sizeof(int), 3, fp);
+  fwrite(ivals, sizeof(int), 4, fp);
   fwrite(dvals, sizeof(double), 8, fp);
   write_string(bnd_group);
   write_string(rep_group);
@@ -1255,17 +1372,18 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
     if (n > 0) MPI_Bcast(buf.data(), n, MPI_CHAR, 0, world);
     return std::string(buf.data());
   };
-  int ivals[3] = {0, 0, 0};
+  int ivals[4] = {0, 0, 0, 0};
   double dvals[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
-    utils::sfread(FLERR, ivals, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, ivals, sizeof(int), 4, fp, nullptr, error);
     utils::sfread(FLERR, dvals, sizeof(double), 8, fp, nullptr, error);
   }
-  MPI_Bcast(ivals, 3, MPI_INT, 0, world);
+  MPI_Bcast(ivals, 4, MPI_INT, 0, world);
   MPI_Bcast(dvals, 8, MPI_DOUBLE, 0, world);
   visc_request = ivals[0];
   bnd_mode = ivals[1];
   iface_mode = ivals[2];
+  bnd_linear = ivals[3];
   trace_factor = dvals[0];
   gvec[0] = dvals[1];
   gvec[1] = dvals[2];
@@ -1311,7 +1429,8 @@ double PairSPHQuinticViscous::memory_usage()
   const bool adami = (layout_have & 2) != 0;
   double per_atom = 1.0 + (full ? ncomp : 1) + 2;
   if (full) per_atom += ncomp + 1 + (double) ngrad * nthr_alloc;
-  if (adami) per_atom += 3 + (double) SPHDEM::AdamiBoundary::NSUM * nthr_alloc;
+  if (adami) per_atom += 3 + (double) nsum_boundary() * nthr_alloc;
+  if (layout_have & 4) per_atom += (double) SPHDEM::AdamiMovingSolid::NSOLID * nthr_alloc;
   return (double) nmax * per_atom * sizeof(double) +
       (double) maxpair_i * (sizeof(bigint) + sizeof(int)) +
       (double) maxpair * (sizeof(int) + sizeof(double));

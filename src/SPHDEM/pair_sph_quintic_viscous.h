@@ -73,6 +73,9 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   int bnd_mode;             // BND_PAPER: boundary particles are plain SPH particles
   std::string bnd_group;    // BND_ADAMI: the group of extrapolated boundary particles
   int bnd_groupbit;
+  // boundary adami ... motion linear: the mirror takes the solid's linear velocity field
+  // (sphdem_boundary_adami.h, AdamiMovingSolid), fitted over boundary neighbours of the same type
+  int bnd_linear;
   double gvec[3];           // body acceleration for the boundary pressure (BND_ADAMI)
   std::string rep_group;    // repulsion keyword: boundary group, D, r0
   int rep_groupbit;
@@ -102,6 +105,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   double *pressure;    // p, for output
   double **veff;       // velocity seen by the SPH sums (BND_ADAMI: extrapolated on walls)
   double **bsum;       // Shepard sums of boundary particles (BND_ADAMI)
+  double **ssum;       // least-squares sums of the solid's velocity field (motion linear)
   int ncomp, ngrad;
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
   // interface keyword: IFACE_ONESIDED sums the velocity gradient over neighbours of the same
@@ -122,6 +126,10 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
     int inum;
     int *ilist, *numneigh, **firstneigh;
   } lv;
+  // motion linear: the pairs of boundary particles of the same type that the fit of the solid's
+  // velocity field sums over (here the whole list, the loop picks them; sph-dem/coupled keeps
+  // them apart, as its SPH list has no pair of two virtual particles)
+  ListView lv_solid;
   const double *pmass;    // per-atom mass for the SPH sums, or null for per-type masses
   virtual void select_pairs();
 
@@ -145,7 +153,11 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   // The step as a list of passes (sphdem_passes.h), built once the options are known
   // (init_style): compute() runs it here, the threaded executor of the OpenMP variants
   // (sphdem_threaded.h) on threads
-  enum { ARRAY_BSUM = 0, ARRAY_GRADV = 1 };    // the per-atom sums of the ACC_ARRAY passes
+  enum {
+    ARRAY_BSUM = 0,
+    ARRAY_GRADV = 1,
+    ARRAY_SSUM = 2
+  };    // the per-atom sums of the ACC_ARRAY passes
   // the passes of this style's options; a derived style appends its own
   virtual void build_passes();
   void prepare_step(int) override;
@@ -158,6 +170,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   void pressure_range(int ifrom, int ito);
   void volume_range(int ifrom, int ito);
   void boundary_range(int iifrom, int iito, double *B);
+  void solid_range(int iifrom, int iito, double *S);
   void boundary_extrapolate(int ifrom, int ito);
   void strain_rate_range(const double *const *v, int iifrom, int iito, double *G);
   void stress_range(int ifrom, int ito);
@@ -175,7 +188,8 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   bool full_viscosity() const { return visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB; }
 
   template <int EVFLAG, int NEWTON_PAIR> void repulsion_loop(int, int, double **);
-  template <int NEWTON_PAIR> void boundary_loop(int, int, double *);
+  template <int NEWTON_PAIR, int LINEAR> void boundary_loop(int, int, double *);
+  template <int NEWTON_PAIR> void solid_loop(int, int, double *);
   template <int NEWTON_PAIR, int DIM, int ONESIDED>
   void strain_rate_loop(const double *const *, int, int, double *);
   template <int DIM> void renormalise_interface();
