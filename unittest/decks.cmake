@@ -164,6 +164,14 @@ sphdem_deck_test(NAME inclusion_rigid_rotation_dem DIR examples/inclusion INPUT 
   VARS Rdx 10 flow simple coupling dem cdamp damp cdval 3000 ALLOW_WARNINGS
   CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rate 0.02 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1
   LABELS "coupled;interface")
+# the disk as one LAMMPS rigid body (fix rigid, no bonds; pure shear, SPH-type, motion linear): the
+# forces on its particles are the fluid's alone, and their cos 2theta / sin 2theta modes are the
+# traction sigma.n = 4 mu_m e (cos 2theta, -sin 2theta) within 10% (measured 5.8% and 4.1% low and
+# high); the disk stays rigid and the fields as with bonds
+sphdem_deck_test(NAME inclusion_rigid_body DIR examples/inclusion INPUT in.rigid_inclusion
+  VARS Rdx 10 flow pure coupling sph bnd linear body rigid ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/inclusion/check_inclusion.py . --tol-rigid 0.01 --tol-v 0.05 --tol-p 0.15 --tol-amp 0.1 --tol-traction 0.1
+  LABELS "coupled;interface")
 
 # A bonded DEM disk settling through the fluid (issue 22): periodic square array, R = 4 dx, the
 # extrapolated boundary with density diffusion 0.1: terminal speed within 5% of the array's
@@ -172,6 +180,12 @@ sphdem_deck_test(NAME inclusion_rigid_rotation_dem DIR examples/inclusion INPUT 
 # README gives R = 8 dx)
 sphdem_deck_test(NAME settling DIR examples/settling INPUT in.settling
   VARS Rdx 4 bnd adami ddiff 0.1 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.05 --tol-rho 0.01
+  LABELS "coupled;interface")
+# the same disk as one LAMMPS rigid body (fix rigid, RIGID package; no bonds): the coupled style's
+# forces on its particles move it (measured U/U0 0.996, steady to 0.12%, density error 0.73%)
+sphdem_deck_test(NAME settling_rigid DIR examples/settling INPUT in.settling
+  VARS Rdx 4 bnd adami ddiff 0.1 body rigid ALLOW_WARNINGS
   CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.05 --tol-rho 0.01
   LABELS "coupled;interface")
 

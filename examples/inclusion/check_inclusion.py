@@ -4,7 +4,7 @@
     check_inclusion.py [RUNDIR] [--tol-rate 0.03] [--tol-v 0.05] [--tol-p 0.15] [--tol-amp 0.1]
                        [--csv FILE] [--map FILE.png]
 
-Reads RUNDIR/inclusion_meta.dat and RUNDIR/inclusion_final.dump (id type x y vx vy mass c_rho;
+Reads RUNDIR/inclusion_meta.dat and RUNDIR/inclusion_final.dump (id type x y vx vy [fx fy] mass c_rho;
 type 1 matrix, 2 inclusion, 3 the frame that carries the analytic field) and reports, against
 analytic.py:
   rate      the inclusion's strain rate (least-squares affine fit over its particles farther
@@ -18,6 +18,15 @@ analytic.py:
 A rigid disk in simple shear (in.rigid_inclusion -var flow simple) reports instead of the strain
 rate its rotation rate over Jeffery's -gdot/2 (the rigid motion of its particles fitted about
 their centroid; --tol-rate bounds its error) and its own strain rate over gdot/2.
+A disk that is one rigid body (-var body rigid: no bonds, so the forces fx, fy on its particles
+are the fluid's alone) also reports the traction the fluid puts on it: the cos 2theta mode of
+the normal and the sin 2theta mode of the tangential force of its particles,
+  A_n = sum (f.n) cos 2theta / (pi R),  A_t = sum (f.t) sin 2theta / (pi R)
+(theta about the disk's centre; turned by 45 degrees in simple shear), over the analytic
+t_n = 4 mu_m e cos 2theta, t_t = -4 mu_m e sin 2theta (sigma.n at r = R of the rigid limit), and
+the net torque over 4 pi mu_m R^2 e (zero for a free disk; --tol-traction bounds
+|A_n/4mu e - 1| and |A_t/(-4mu e) - 1|). The normal traction comes from the forces on the disk,
+the surface amplitude from the fluid's densities: two independent measures of one pressure.
 With tolerances given, exits 1 if any of |rate - 1|, L2 v, L2 p, |amp - 1| exceeds its bound.
 """
 import argparse
@@ -99,7 +108,30 @@ def measure(rundir):
     amp_a = 4 * mum * c['C'] / (R * R)
     res.update(L2v=L2v, L2p=L2p, amp=amp, amp_a=amp_a, amp_rel=amp / amp_a if amp_a != 0 else float('nan'),
                n_in=int(s.sum()), p=p, pa=pa, vxa=vxa, vya=vya)
+    res.update(traction(D, meta, e, R, mum))
     return res
+
+
+def traction(D, meta, e, R, mum):
+    """The fluid's traction on a rigid-body disk (fx, fy of its particles): cos 2theta mode of the
+    normal and sin 2theta mode of the tangential part over the analytic 4 mu_m e, and the net
+    torque about the disk's centre over 4 pi mu_m R^2 e."""
+    nan = float('nan')
+    out = dict(tn_rel=nan, tt_rel=nan, torque_rel=nan)
+    if meta.get('body') != 'rigid' or 'fx' not in D:
+        return out
+    s = D['type'] == 2
+    dx, dy = D['x'][s] - D['x'][s].mean(), D['y'][s] - D['y'][s].mean()
+    fx, fy = D['fx'][s], D['fy'][s]
+    th = np.arctan2(dy, dx)
+    fn = fx * np.cos(th) + fy * np.sin(th)
+    ft = -fx * np.sin(th) + fy * np.cos(th)
+    th2 = th - np.pi / 4 if meta.get('flow') == 'simple' else th
+    An = float((fn * np.cos(2 * th2)).sum() / (np.pi * R))
+    At = float((ft * np.sin(2 * th2)).sum() / (np.pi * R))
+    T = float((dx * fy - dy * fx).sum())
+    scale = 4 * mum * e
+    return dict(tn_rel=An / scale, tt_rel=At / -scale, torque_rel=T / (np.pi * R * R * scale))
 
 
 def draw_map(path, res, dpi=60):
@@ -135,6 +167,8 @@ def main():
     ap.add_argument('--tol-p', type=float)
     ap.add_argument('--tol-amp', type=float, help='bound on |surface pressure amplitude / analytic - 1|')
     ap.add_argument('--tol-rigid', type=float, help="bound on a rigid disk's own strain rate over e")
+    ap.add_argument('--tol-traction', type=float,
+                    help='bound on the traction modes over the analytic, minus 1 (rigid-body disk)')
     ap.add_argument('--csv')
     ap.add_argument('--map')
     a = ap.parse_args()
@@ -151,6 +185,9 @@ def main():
         print(f"inclusion mu_i/mu_m = {m['ratio']:g}, R/dx = {m['Rdx']:g}: {inside} "
               f"({r['n_in']} particles), L2 v = {r['L2v']:.4f}, L2 p = {r['L2p']:.4f}, "
               f"surface pressure amplitude {r['amp']:.4g} Pa / analytic {r['amp_a']:.4g} Pa = {r['amp_rel']:.4f}")
+    if not np.isnan(r['tn_rel']):
+        print(f"traction on the disk / analytic: normal {r['tn_rel']:.4f}, tangential {r['tt_rel']:.4f}; "
+              f"net torque / (4 pi mu_m R^2 e) = {r['torque_rel']:.2e}")
     line = (f"{m['ratio']:g},{m['Rdx']:g},{r['rate_rel']:.6g},{r['L2v']:.6g},{r['L2p']:.6g},{r['amp_rel']:.6g}")
     print('csv: ' + line)
     if a.csv:
@@ -172,9 +209,13 @@ def main():
         checks.append(("|disk's strain rate| / e", abs(r['strain_rel']), a.tol_rigid))
     if a.tol_amp is not None:
         checks.append(('|amplitude/analytic - 1|', abs(r['amp_rel'] - 1), a.tol_amp))
+    if a.tol_traction is not None:
+        # NaN (no rigid body, no forces in the dump) fails the check rather than passing it
+        checks.append(('|normal traction/analytic - 1|', abs(r['tn_rel'] - 1), a.tol_traction))
+        checks.append(('|tangential traction/analytic - 1|', abs(r['tt_rel'] - 1), a.tol_traction))
     bad = 0
     for name, val, tol in checks:
-        ok = val <= tol
+        ok = bool(val <= tol)
         bad += not ok
         print(f"{'PASS' if ok else 'FAIL'}: {name} = {val:.4f}, tolerance {tol}")
     if checks:

@@ -60,7 +60,8 @@ def main():
     a = ap.parse_args()
     r = measure(a.rundir)
     m = r['meta']
-    print(f"settling disk R/dx = {m['Rdx']:g}, phi = {m['phi']:.4f}, boundary {m.get('bnd', '?')}: U/U0 = {r['u']:.4f} "
+    print(f"settling disk R/dx = {m['Rdx']:g}, phi = {m['phi']:.4f}, {m.get('coupling', 'sph')} coupling, "
+          f"boundary {m.get('bnd', '?')}, body {m.get('body', 'bonds')}: U/U0 = {r['u']:.4f} "
           f"(mean after {r['window']:.1f} diameters, fallen {r['fallen']:.1f} in all), steady to {r['steady']:.4f}, "
           f"largest density error {r['rho']:.4f}, fluid particles inside {r['inside']}")
     print(f"csv: {m['Rdx']:g},{m.get('bnd', '')},{r['u']:.6g},{r['steady']:.6g},{r['rho']:.6g},{r['inside']},"
