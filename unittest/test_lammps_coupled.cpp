@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,7 @@ TEST(Coupled, BadInputGivesClearErrors)
 // 1e-9 of the trace, biases the linear case by a few 1e-9 omega.)
 namespace {
 double rotation_strain(const std::string &style, const std::string &motion,
-                       const std::string &newton)
+                       const std::string &newton, bool restart = false)
 {
   const bool coupled = (style == "coupled");
   const double omega = 10.0, R = 5e-3, dx = 1e-3;
@@ -136,6 +137,14 @@ double rotation_strain(const std::string &style, const std::string &motion,
             "pair_coeff * * 1000 10 1.0 1e-3"});
   }
   L.cmd("velocity all set v_vx v_vy 0.0");
+  if (restart) {
+    // the option travels with the pair style's restart settings
+    const std::string file = "sphdem_motion_linear_" + style + ".restart";
+    L.cmd("write_restart " + file);
+    L.cmd("clear");
+    L.cmd("read_restart " + file);
+    std::remove(file.c_str());
+  }
   L.cmd("run 0 post no");
   int ncol = -1;
   auto eps = (double **) L.lmp->force->pair->extract_peratom("strain_rate", ncol);
@@ -163,4 +172,6 @@ TEST(Coupled, AdamiMotionLinearFollowsRigidRotation)
       EXPECT_LT(rotation_strain(style, "linear", newton), 1e-7) << style << " newton " << newton;
       EXPECT_GT(rotation_strain(style, "particle", newton), 1e-2) << style << " newton " << newton;
     }
+  EXPECT_LT(rotation_strain("coupled", "linear", "on", true), 1e-7) << "after read_restart";
+  EXPECT_GT(rotation_strain("coupled", "particle", "on", true), 1e-2) << "after read_restart";
 }
