@@ -98,9 +98,9 @@ void fuzz(const std::string &what, int ncases, unsigned seed,
 
 TEST(Fuzz, PairSPHQuinticViscous)
 {
-  const std::vector<std::string> kw = {"viscosity", "full",      "morris", "trace", "stabilize",
-                                       "boundary",  "adami",     "paper",  "fluid", "dem",
-                                       "gravity",   "repulsion", "gamma"};
+  const std::vector<std::string> kw = {
+      "viscosity", "full", "morris",  "trace",     "stabilize", "boundary", "adami",  "paper",
+      "fluid",     "dem",  "gravity", "repulsion", "gamma",     "motion",   "linear", "particle"};
   fuzz("sph/quintic/viscous", 500, 101, [&](std::mt19937 &rng) {
     // a valid material line, then a random one half the time
     std::vector<std::string> c = {"pair_style sph/quintic/viscous" + args(rng, kw, 6),
@@ -125,9 +125,9 @@ TEST(Fuzz, PairDEMLatticeBond)
 
 TEST(Fuzz, PairSPHDEMCoupled)
 {
-  const std::vector<std::string> kw = {"sph",   "dem",  "virtual",   "mass",
-                                       "damp",  "zeta", "gamma",     "boundary",
-                                       "adami", "dem",  "viscosity", "morris"};
+  const std::vector<std::string> kw = {"sph",       "dem",    "virtual",  "mass",  "damp",
+                                       "zeta",      "gamma",  "boundary", "adami", "dem",
+                                       "viscosity", "morris", "motion",   "linear"};
   fuzz("sph-dem/coupled", 500, 303, [&](std::mt19937 &rng) {
     std::vector<std::string> c = {"pair_style sph-dem/coupled" + args(rng, kw, 5),
                                   "pair_coeff * * 1000 10 1 1e-3"};
