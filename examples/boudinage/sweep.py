@@ -3,6 +3,7 @@
 
     sweep.py [--mus 0.5,1,2,5,10] [--nl 5] [--aspect 8] [--strain 0.43] [--seed 2013]
              [--jobs 2] [--np 1] [--lmp build/lmp] [--out DIR] [--check] [--analyse-only]
+             [--var NAME VALUE ...]
 
 Runs in.boudinage for every mu (in parallel, one process each, or each on --np MPI ranks) on the
 packing of the seed (read as data: the committed file of ../packing/data, or one made once on
@@ -37,13 +38,13 @@ import sphdem  # noqa: E402
 
 
 def run_one(args):
-    lmp, out, mu, nl, aspect, strain, seed, pkfile, nprocs, min_size, rerun = args
+    lmp, out, mu, nl, aspect, strain, seed, pkfile, nprocs, min_size, rerun, extra = args
     d = os.path.join(out, f'mu{mu:g}')
     os.makedirs(d, exist_ok=True)
     cmd = [lmp, '-in', os.path.join(HERE, 'in.boudinage'), '-var', 'mu', str(mu), '-var', 'nl',
            str(nl), '-var', 'aspect', f'{aspect:g}', '-var', 'strain', str(strain), '-var',
            'seed', str(seed), '-var', 'pkfile', pkfile, '-var', 'srcdir', HERE,
-           '-log', 'log.lammps', '-screen', 'none']
+           '-log', 'log.lammps', '-screen', 'none'] + extra
     if nprocs > 1:
         cmd = ['mpirun', '-np', str(nprocs), '-x', 'LAMMPS_PLUGIN_PATH', '-x', 'LD_LIBRARY_PATH'] + cmd
     t0 = time.time()
@@ -65,6 +66,8 @@ def main():
     ap.add_argument('--min-size', type=int, default=0,
                     help='smallest cluster counted as a boudin (default: max(5, nl))')
     ap.add_argument('--jobs', type=int, default=2)
+    ap.add_argument('--var', nargs=2, action='append', default=[], metavar=('NAME', 'VALUE'),
+                    help='more deck variables (e.g. --var cpl_alpha 3: the matrix-layer dashpot A / mu)')
     ap.add_argument('--np', type=int, default=1)
     ap.add_argument('--lmp', default=os.path.join(HERE, '..', '..', 'build', 'lmp'))
     ap.add_argument('--out', default='boudinage_out')
@@ -85,7 +88,8 @@ def main():
             packings.name('boudinage', nl=a.nl, aspect=a.aspect, hm=1.5, seed=a.seed),
             os.path.join(os.path.abspath(a.out), 'packings'))
     jobs = [(os.path.abspath(a.lmp), os.path.abspath(a.out), mu, a.nl, a.aspect, a.strain, a.seed,
-             pkfile, a.np, min_size, not a.analyse_only) for mu in mus]
+             pkfile, a.np, min_size, not a.analyse_only, [w for nv in a.var for w in ('-var', nv[0], nv[1])])
+            for mu in mus]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         res = list(ex.map(run_one, jobs))
 
