@@ -10,6 +10,11 @@ foreach(visc full morris)
     CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3 --tol 0.02
     LABELS sph)
 endforeach()
+# the arrangement metric (arrangement.py): zero on the lattice (its kernel moment is m0 I), growing
+# with the deck's disorder f
+add_test(NAME deck.taylor_green.arrangement
+         COMMAND ${SPHDEM_PYTHON} ${_ex}/taylor_green/arrangement.py --synthetic --n 24 --check)
+set_tests_properties(deck.taylor_green.arrangement PROPERTIES LABELS "python;sph")
 
 # Poiseuille and Couette from rest against their series solutions: with the extrapolated
 # (Adami) walls the L2 error stays within 1% at all output times at N = 20 and N = 40.

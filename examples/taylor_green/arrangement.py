@@ -2,7 +2,7 @@
 """How far a 2D particle arrangement is from a lattice, as the SPH operators see it.
 
     arrangement.py DUMP [--h H] [--types 1] [--frame -1]      a dump (x, y [, mass, c_rho])
-    arrangement.py --synthetic [--n 48] [--f 0 0.05 0.1 0.15 0.2 0.25]   the calibration
+    arrangement.py --synthetic [--n 48] [--f 0 0.05 0.1 0.15 0.2 0.25] [--check]   the calibration
 
 For every particle i with full kernel support (none of its neighbours within 3h is of another
 type, and it is 3h or more from a non-periodic box face) the kernel moment
@@ -15,7 +15,8 @@ costs the viscous operators their viscosity off a lattice (in.taylor_green -var 
 V_j = m_j/rho_j (dump columns mass and c_rho...) or the box area over the particle count. Prints the
 mean and the 90th percentile of e_i. --synthetic gives the same numbers for a square lattice
 whose particles are moved by a uniform random amount of up to f dx (the deck's -var disorder), so
-that a run's arrangement can be read as an equivalent f.
+that a run's arrangement can be read as an equivalent f. With --check (synthetic) it exits 1
+unless the lattice's error is zero (below 1e-9) and the error grows with f.
 """
 import argparse
 import os
@@ -97,13 +98,21 @@ def main():
     ap.add_argument('--synthetic', action='store_true')
     ap.add_argument('--n', type=int, default=48)
     ap.add_argument('--f', type=float, nargs='+', default=[0, 0.05, 0.1, 0.15, 0.2, 0.25])
+    ap.add_argument('--check', action='store_true')
     a = ap.parse_args()
     m0 = lattice_moment()
     if a.synthetic or not a.dump:
         print(f'square lattice moved by up to f dx (lattice moment m0 = {m0:.5f}):')
+        means = []
         for f in a.f:
             e = synthetic(a.n, f, m0)
+            means.append(e.mean())
             print(f'  f = {f:5.3f}: mean |M/m0 - I| = {e.mean():.4f}, 90th percentile {np.percentile(e, 90):.4f}')
+        if a.check:
+            fs = np.array(a.f)
+            ok = all(m < 1e-9 for f, m in zip(fs, means) if f == 0) and bool(np.all(np.diff(np.array(means)[np.argsort(fs)]) > 0))
+            print('PASS' if ok else 'FAIL')
+            sys.exit(0 if ok else 1)
         return
     import sphdem
     fr = sphdem.read_dump(a.dump)[a.frame]
