@@ -213,14 +213,7 @@ def main():
         # NaN (no rigid body, no forces in the dump) fails the check rather than passing it
         checks.append(('|normal traction/analytic - 1|', abs(r['tn_rel'] - 1), a.tol_traction))
         checks.append(('|tangential traction/analytic - 1|', abs(r['tt_rel'] - 1), a.tol_traction))
-    bad = 0
-    for name, val, tol in checks:
-        ok = bool(val <= tol)
-        bad += not ok
-        print(f"{'PASS' if ok else 'FAIL'}: {name} = {val:.4f}, tolerance {tol}")
-    if checks:
-        print(f'{len(checks) - bad} passed, {bad} failed')
-    sys.exit(1 if bad else 0)
+    sys.exit(sphdem.report(checks))
 
 
 if __name__ == '__main__':

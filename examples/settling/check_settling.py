@@ -22,6 +22,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'python'))
+import sphdem  # noqa: E402
+
 
 def measure(rundir):
     w = open(os.path.join(rundir, 'settling_meta.dat')).read().split()
@@ -75,14 +78,7 @@ def main():
         checks.append(('density error', r['rho'], a.tol_rho))
     if checks:
         checks.append(('fluid inside', r['inside'], 0))
-    bad = 0
-    for name, val, tol in checks:
-        ok = val <= tol
-        bad += not ok
-        print(f"{'PASS' if ok else 'FAIL'}: {name} = {val:.4g}, bound {tol}")
-    if checks:
-        print(f'{len(checks) - bad} passed, {bad} failed')
-    sys.exit(1 if bad else 0)
+    sys.exit(sphdem.report(checks, word='bound', fmt='.4g'))
 
 
 if __name__ == '__main__':

@@ -6,9 +6,10 @@ Modules: :mod:`~sphdem.dump` (dump frames), :mod:`~sphdem.records` (break log, b
 and fix ave/time files, intact bonds), :mod:`~sphdem.clusters` (fragments, boudins),
 :mod:`~sphdem.strain` (strain and strain rate from walls), :mod:`~sphdem.crack` (crack tip,
 length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.stats`
-(trends over seeds with the packing's offset removed), :mod:`~sphdem.plot` (snapshots, panel rows,
-line plots).
+(trends over seeds with the packing's offset removed), :mod:`~sphdem.checks` (pass/fail reports of
+the check scripts), :mod:`~sphdem.plot` (snapshots, panel rows, line plots).
 """
+from .checks import report
 from .clusters import cluster_labels, cluster_sizes, count_clusters
 from .crack import (aspect_ratio, break_through_time, crack_length, crack_opening, crack_tip,
                     tip_depth, tip_history)
@@ -27,7 +28,7 @@ __all__ = ['Frame', 'iter_dump', 'read_dump',
            'crack_tip', 'tip_history', 'tip_depth', 'crack_length', 'break_through_time',
            'crack_opening', 'aspect_ratio',
            'bin_profile', 'relative_errors',
-           'fixed_effects', 'pooled_slope', 'largest_decrease']
+           'fixed_effects', 'pooled_slope', 'largest_decrease', 'report']
 
 
 def __getattr__(name):

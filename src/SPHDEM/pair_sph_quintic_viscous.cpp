@@ -898,14 +898,15 @@ void PairSPHQuinticViscous::boundary_extrapolate(int ifrom, int ito)
   const int bbit = bnd_groupbit;
   for (int i = ifrom; i < ito; i++) {
     if (mask[i] & bbit) {
-      double rhow;
+      // the wall velocity of the mirror: the particle's own, or the solid's field (motion linear)
+      const double *vwall = v[i];
+      double vlin[3];
       if (bnd_linear) {
-        double vwall[3];
-        SPHDEM::AdamiMovingSolid::wall_velocity(bsum[i], ssum[i], v[i], vwall);
-        SPHDEM::AdamiBoundary::finish(bsum[i], vwall, eos[type[i]], veff[i], rhow);
-      } else {
-        SPHDEM::AdamiBoundary::finish(bsum[i], v[i], eos[type[i]], veff[i], rhow);
+        SPHDEM::AdamiMovingSolid::wall_velocity(bsum[i], ssum[i], v[i], vlin);
+        vwall = vlin;
       }
+      double rhow;
+      SPHDEM::AdamiBoundary::finish(bsum[i], vwall, eos[type[i]], veff[i], rhow);
       rho[i] = rhow;
     } else {
       veff[i][0] = v[i][0];
