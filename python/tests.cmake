@@ -41,7 +41,7 @@ set(_sphdem_py_work "${CMAKE_BINARY_DIR}/python_tests")
 # --- the analysis package: one ctest per test module, run from the build tree (the tests write
 # only to temporary directories; no byte code is written into the source tree) ---------------
 file(MAKE_DIRECTORY "${_sphdem_py_work}/sphdem")
-foreach(_m dump records clusters strain crack profiles plot stats)
+foreach(_m dump records clusters strain crack profiles plot stats runs)
   add_test(NAME python.sphdem.${_m}
            COMMAND ${SPHDEM_PYTHON} -m unittest -v test_${_m}
            WORKING_DIRECTORY "${_sphdem_py_work}/sphdem")

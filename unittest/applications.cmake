@@ -49,3 +49,13 @@ set_tests_properties(deck.calibration.reduced PROPERTIES LABELS "deck;dem;calibr
 # expansions and Dontsov's (2017) closed form
 add_test(NAME deck.kgd.reference COMMAND ${SPHDEM_PYTHON} ${_ex}/kgd/test_kgd_reference.py)
 set_tests_properties(deck.kgd.reference PROPERTIES LABELS "python;kgd")
+
+# the lubrication check of crack flow (examples/slot_flow, issue 16): plane Poiseuille flow in a
+# slot between walls of DEM disks with SPH-type coupling, w = 6 h and 4 h: steady, momentum
+# balance at the walls, and, from the velocity profile inside the fluid, the viscosity and the
+# cubic law on the profile's own aperture within 5%
+add_test(NAME deck.slot_flow.sph
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/slot_flow/slot_flow.py --cpl sph --wh 6,4 --jobs 2
+          --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/slot_flow_sph --check)
+set_tests_properties(deck.slot_flow.sph PROPERTIES LABELS "deck;coupled;slot_flow"
+  ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 300)

@@ -11,29 +11,17 @@ a deck as it runs). Writes DIR/calibration.csv and prints calibrate.py's table.
 """
 import argparse
 import os
-import shutil
-import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, '..', '..'))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, 'python'))
 import calibrate  # noqa: E402
+from sphdem import frozen_copy, run_deck, run_many  # noqa: E402
 
-
-def run(lmp, deck, out, tag, vars_):
-    cmd = [lmp, '-in', deck, '-log', os.path.join(out, f'log.{tag}'), '-screen', 'none',
-           '-var', 'srcdir', HERE, '-var', 'tag', tag]
-    for k, v in vars_.items():
-        cmd += ['-var', k, str(v)]
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=out, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.stderr.write(p.stdout[-2000:] + p.stderr[-2000:])
-        raise RuntimeError(f'{tag}: lmp exited with {p.returncode}')
-    return tag, time.time() - t0
+SRCDIR = ('-var', 'srcdir', HERE)
 
 
 def main():
@@ -50,9 +38,7 @@ def main():
     ap.add_argument('--check', action='store_true', help="calibrate.py --check on the runs")
     args = ap.parse_args()
     out = os.path.abspath(args.out)
-    os.makedirs(out, exist_ok=True)
-    deck = os.path.join(out, 'in.calibration')
-    shutil.copy(os.path.join(HERE, 'in.calibration'), deck)
+    deck = frozen_copy(os.path.join(HERE, 'in.calibration'), out)
     base = {'ntr': args.ntr}
     if args.matfile:
         base['matfile'] = os.path.abspath(args.matfile)
@@ -66,7 +52,7 @@ def main():
         pk = os.path.join(ROOT, 'examples', 'packing', 'data', f'calibration_W15_H30_res1_seed{s}.data.gz')
         if 'pkfile' not in base and not os.path.exists(pk):
             print(f'making the packing of seed {s}', flush=True)
-            run(args.lmp, deck, out, f'make_s{s}', dict(base, seed=s, pk_mode='make'))
+            run_deck(args.lmp, deck, out, f'make_s{s}', dict(base, seed=s, pk_mode='make'), SRCDIR)
     jobs = []
     for s in seeds:
         if 'uniaxial' in tests:
@@ -77,9 +63,8 @@ def main():
             for a in args.cracks.split(','):
                 jobs.append((f'crack_a{a}_s{s}', dict(base, seed=s, test='crack', a=float(a) * 1e-3)))
     t0 = time.time()
-    with ThreadPoolExecutor(args.jobs) as ex:
-        for tag, dt in ex.map(lambda j: run(args.lmp, deck, out, *j), jobs):
-            print(f'{tag}: {dt:.1f} s', flush=True)
+    for tag, dt in run_many(args.lmp, deck, out, jobs, args.jobs, SRCDIR):
+        print(f'{tag}: {dt:.1f} s', flush=True)
     print(f'{len(jobs)} runs in {time.time() - t0:.0f} s ({args.jobs} at a time)')
     calibrate.main([out, '--csv', os.path.join(out, 'calibration.csv')] + (['--check'] if args.check else []))
 

@@ -7,7 +7,8 @@ and fix ave/time files, intact bonds), :mod:`~sphdem.clusters` (fragments, boudi
 :mod:`~sphdem.strain` (strain and strain rate from walls), :mod:`~sphdem.crack` (crack tip,
 length, opening), :mod:`~sphdem.profiles` (binned profiles and errors), :mod:`~sphdem.stats`
 (trends over seeds with the packing's offset removed), :mod:`~sphdem.checks` (pass/fail reports of
-the check scripts), :mod:`~sphdem.plot` (snapshots, panel rows, line plots).
+the check scripts), :mod:`~sphdem.runs` (deck runs, several at a time), :mod:`~sphdem.plot`
+(snapshots, panel rows, line plots).
 """
 from .checks import report
 from .clusters import cluster_labels, cluster_sizes, count_clusters
@@ -16,6 +17,7 @@ from .crack import (aspect_ratio, break_through_time, crack_length, crack_openin
 from .dump import Frame, iter_dump, read_dump
 from .profiles import bin_profile, relative_errors
 from .records import (intact_bonds, read_ave_time, read_bondlog, read_breaklog, read_history)
+from .runs import frozen_copy, run_deck, run_many
 from .stats import fixed_effects, largest_decrease, pooled_slope
 from .strain import engineering_strain, strain_rate, true_strain, wall_gap
 
@@ -28,7 +30,8 @@ __all__ = ['Frame', 'iter_dump', 'read_dump',
            'crack_tip', 'tip_history', 'tip_depth', 'crack_length', 'break_through_time',
            'crack_opening', 'aspect_ratio',
            'bin_profile', 'relative_errors',
-           'fixed_effects', 'pooled_slope', 'largest_decrease', 'report']
+           'fixed_effects', 'pooled_slope', 'largest_decrease', 'report',
+           'frozen_copy', 'run_deck', 'run_many']
 
 
 def __getattr__(name):

@@ -124,14 +124,16 @@ def read_history(path):
 
 
 def read_ave_time(path):
-    """Read a ``fix ave/time`` file, scalar or vector mode.
+    """Read a ``fix ave/time`` file, scalar or vector mode, or a ``fix ave/chunk`` file.
 
     Scalar mode (one line per output): as :func:`read_history`.
-    Vector mode (``# TimeStep Number-of-rows`` then ``# Row c_a c_b`` and blocks of rows):
-    returns ``{'TimeStep': (nblock,) array, name: (nblock, nrows) array for each column}``."""
+    Vector mode (``# TimeStep Number-of-rows`` then ``# Row c_a c_b`` and blocks of rows) and
+    ``fix ave/chunk`` (``# Timestep Number-of-chunks Total-count`` then ``# Chunk Coord1 Ncount
+    ...``): returns ``{'TimeStep': (nblock,) array, name: (nblock, nrows) array for each
+    column}``."""
     comments, rows = _split_lines(path)
-    vector = len(comments) >= 2 and comments[-2].lstrip('#').split()[:2] == ['TimeStep',
-                                                                              'Number-of-rows']
+    head = comments[-2].lstrip('#').split()[:2] if len(comments) >= 2 else []
+    vector = head in (['TimeStep', 'Number-of-rows'], ['Timestep', 'Number-of-chunks'])
     if not vector:
         return read_history(path)
     names = comments[-1].lstrip('#').split()

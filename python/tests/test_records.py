@@ -124,6 +124,19 @@ class TestRecords(unittest.TestCase):
         np.testing.assert_array_equal(h['c_vx'], [[0.5, 1.5], [0.7, 1.9]])
         np.testing.assert_array_equal(h['c_n'][:, 1], [12, 11])
 
+    def test_ave_chunk(self):
+        # fix ave/chunk: block lines carry the step, the chunk count and the total count
+        text = ('# Chunk-averaged data for fix prof and group fluid\n'
+                '# Timestep Number-of-chunks Total-count\n'
+                '# Chunk Coord1 Ncount vx\n'
+                '500 3 64\n  1 0.1 0 0\n  2 0.3 32 1.5e-4\n  3 0.5 32 2.5e-4\n'
+                '1000 3 64\n  1 0.1 0 0\n  2 0.3 32 1.6e-4\n  3 0.5 32 2.6e-4\n')
+        h = read_ave_time(synth.write(os.path.join(self.d, 'chunk.dat'), text))
+        np.testing.assert_array_equal(h['TimeStep'], [500, 1000])
+        np.testing.assert_array_equal(h['Coord1'][-1], [0.1, 0.3, 0.5])
+        np.testing.assert_array_equal(h['Ncount'][0], [0, 32, 32])
+        np.testing.assert_array_equal(h['vx'][:, 2], [2.5e-4, 2.6e-4])
+
 
 if __name__ == '__main__':
     unittest.main()
