@@ -41,8 +41,13 @@ def geometry(rundir):
     m = re.search(r'pump from ([^,\s]+) s', meta)
     tconf = float(m.group(1)) if m else 0.0
     dt = float(re.search(r'dt (\S+),', meta).group(1))
+    # the KGD scales (E', K_Ic, Q0, K_m), where the deck wrote them
+    kgd = {}
+    for key, name in (('Ep', r'Ep'), ('KIc', r'K_Ic'), ('Q0', r'Q0'), ('Km', r'K_m')):
+        m = re.search(r'KGD:.*\b' + name + r' ([^,\s]+)', meta)
+        kgd[key] = float(m.group(1)) if m else float('nan')
     return dict(Wb=Wb, Hb=Hb, wn=wn, dn=dn, dx=dx, xc=0.5 * Wb, y0=Hb - dn, sigc=sigc,
-                tconf=tconf, dt=dt)
+                tconf=tconf, dt=dt, **kgd)
 
 
 def analyse(rundir, t_aspect=None):

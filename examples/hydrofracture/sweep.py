@@ -10,7 +10,9 @@ Runs in.hydrofracture for every mu (in parallel) and packing seed, analyses each
 (analyse.py) and writes, per seed (in DIR, or in DIR/seedS with several seeds):
   hydrofracture.csv  mu, first break, break-through time, peak notch pressure, crack length,
                      largest opening and aspect ratio at the common time t_ar, wall time; the
-                     fitted d ln t / d ln mu against the KGD exponent 1/4
+                     fitted d ln t / d ln mu against the KGD exponent 1/4, and against what
+                     KGD gives at the runs' K_m (the deck's hf_meta.dat: E', K_Ic, Q0):
+                     K_m per mu and the exponent of a KGD crack reaching a fixed length
   fig14_tip_depth.png       crack-tip depth against time, one curve per mu
   fig15_breakthrough.png    break-through time against mu (log-log) with the KGD mu^(1/4) line
   fig16_aspect.png          aspect ratio at t_ar against mu
@@ -54,7 +56,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
 sys.path.insert(0, os.path.join(HERE, '..', 'packing'))
+sys.path.append(os.path.join(HERE, '..', 'kgd'))    # after HERE: kgd has an analyse.py too
 import analyse  # noqa: E402
+import kgd_reference  # noqa: E402
 import packings  # noqa: E402
 import sphdem  # noqa: E402
 
@@ -65,11 +69,22 @@ MUS = {'paper': [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1, 0.2, 0.5, 1.0, 2.0, 5.
 DTDUMP = 2.5e-5
 
 
+def kgd_expectation(mus, Ep, KIc, Q0):
+    """What KGD gives at the sweep's K_m (examples/kgd/kgd_reference.py, the self-similar
+    solution): K_m per mu, the time a KGD crack needs to reach one fixed length relative to the
+    first mu (l = gamma(K_m) (E' Q0^3 t^4 / mu')^(1/6), so t ~ gamma^(-3/2) mu'^(1/4)), and its
+    least-squares d ln t / d ln mu over the sweep."""
+    km = np.array([kgd_reference.km_of(Ep, KIc, mu, Q0) for mu in mus])
+    l1 = np.array([float(kgd_reference.kgd(Ep, KIc, mu, Q0, 1.0)['l']) for mu in mus])
+    t = l1 ** -1.5
+    return km, t / t[0], sphdem.pooled_slope(mus, t[None, :])[0]
+
+
 def run_one(args):
-    lmp, out, mu, res, nprocs, rerun, matfile, extra = args
+    lmp, out, mu, res, nprocs, rerun, matfile, extra, deck = args
     d = os.path.join(out, f'mu{mu:g}')
     os.makedirs(d, exist_ok=True)
-    cmd = [lmp, '-in', os.path.join(HERE, 'in.hydrofracture'), '-var', 'mu', str(mu), '-var',
+    cmd = [lmp, '-in', deck, '-var', 'mu', str(mu), '-var',
            'res', f'{res:g}', '-var', 'srcdir', HERE, '-var', 'matfile', matfile, *extra,
            '-log', 'log.lammps', '-screen', 'none']
     if nprocs > 1:
@@ -139,19 +154,22 @@ def parse():
 def sweep(a, mus, out, seed):
     """One packing (seed): run every mu, analyse, write DIR/hydrofracture.csv and the figures."""
     os.makedirs(out, exist_ok=True)
+    # the runs read a copy of the deck: LAMMPS reads its input as it runs, so that an edit of the
+    # original during a sweep would change the runs under way
+    deck = sphdem.frozen_copy(os.path.join(HERE, 'in.hydrofracture'), out)
     extra = [w for nv in a.var for w in ('-var', *nv)] + ['-var', 'seed', str(seed)]
     # the packing, as data: the committed file, or one made once on one rank (packings.py)
     if not a.analyse_only and 'pkfile' not in [nv[0] for nv in a.var]:
         geometry = ['-var', 'srcdir', HERE, '-var', 'res', f'{a.res:g}', '-var', 'seed',
                     str(seed), '-var', 'matfile', os.path.abspath(a.matfile)]
-        pk = packings.ensure(os.path.abspath(a.lmp), os.path.join(HERE, 'in.hydrofracture'),
+        pk = packings.ensure(os.path.abspath(a.lmp), deck,
                              geometry, packings.name('hydrofracture', res=a.res, seed=seed),
                              os.path.join(os.path.abspath(a.out), 'packings'))
         extra += ['-var', 'pkfile', pk]
     if 'dtdump' not in [nv[0] for nv in a.var]:
         extra += ['-var', 'dtdump', str(DTDUMP)]
     jobs = [(os.path.abspath(a.lmp), os.path.abspath(out), mu, a.res, a.np, not a.analyse_only,
-             os.path.abspath(a.matfile), extra) for mu in mus]
+             os.path.abspath(a.matfile), extra, deck) for mu in mus]
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         runs = list(ex.map(run_one, jobs))
 
@@ -177,6 +195,15 @@ def sweep(a, mus, out, seed):
     lines.append(f'# seed {seed}: d ln t_break / d ln mu = {st:.4f} (least squares; KGD '
                  f'viscosity-dominated: 0.25, toughness-dominated: 0); t_break ratio max/min = '
                  f'{np.nanmax(tbt) / np.nanmin(tbt):.3f}')
+    g = analyse.geometry(runs[0]['dir'])
+    kgd = None
+    if all(np.isfinite([g['Ep'], g['KIc'], g['Q0']])):
+        km, tk, sk = kgd_expectation(mus, g['Ep'], g['KIc'], g['Q0'])
+        kgd = dict(km=km, t=tk, st=sk)
+        lines.append(f"# KGD at the runs' K_m (E' {g['Ep']:.4g} Pa, K_Ic {g['KIc']:.4g} Pa m^0.5, "
+                     f"Q0 {g['Q0']:.4g} m^2/s): K_m = " + ', '.join(f'{k:.3g}' for k in km)
+                     + f'; a KGD crack reaching a fixed length: d ln t / d ln mu = {sk:.4f}, t '
+                     f'ratio max/min = {tk.max() / tk.min():.3f}; SPHDEM - KGD = {st - sk:+.4f}')
     with open(os.path.join(out, 'hydrofracture.csv'), 'w') as fh:
         fh.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
@@ -246,7 +273,7 @@ def sweep(a, mus, out, seed):
                   f'{r["t_first"] * 1e3:.4g} ms after the pump started, notch pressure before it '
                   f'{p_pre:.4g} Pa, peak {r["p_peak"]:.4g} Pa, confining {g["sigc"]:.4g} Pa, '
                   f'break-through {r["t_break"] * 1e3:.4g} ms')
-    return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad, t_ar=t_ar)
+    return dict(seed=seed, tbt=tbt, ar=ar, st=st, bad=bad, t_ar=t_ar, kgd=kgd)
 
 
 def _finish(fig, ax, ylabel, path):
@@ -302,6 +329,11 @@ def ensemble(out, mus, per):
     lines.append(f'# pooled d ln t_break / d ln mu = {beta:.4f} +- {se:.4f}{sub}; KGD '
                  f'viscosity-dominated 0.25, toughness-dominated 0; per seed: '
                  + ', '.join(f'{p["seed"]}: {p["st"]:.4f}' for p in per))
+    kgd = per[0]['kgd']
+    if kgd is not None:
+        lines.append(f"# KGD at the runs' K_m ({kgd['km'][0]:.3g} to {kgd['km'][-1]:.3g}): d ln t / "
+                     f"d ln mu = {kgd['st']:.4f}; pooled SPHDEM - KGD = {beta - kgd['st']:+.4f} "
+                     f"({(beta - kgd['st']) / se:+.1f} standard errors)")
     lines.append(f'# largest decrease between neighbouring mu: {z:.2f} standard errors (mu '
                  f'{mus[kz]:g} to {mus[kz + 1]:g})')
     lines.append(f'# aspect ratio at each packing\'s t_ar ('
