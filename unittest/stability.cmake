@@ -24,3 +24,14 @@ add_test(NAME stability.long_quick
 set_tests_properties(stability.map_quick stability.long_quick PROPERTIES
   LABELS "robustness;stability" TIMEOUT 300 PROCESSORS 2 RESOURCE_LOCK sphdem_stability
   ENVIRONMENT "${SPHDEM_TEST_ENV};MPLBACKEND=Agg")
+
+# time-step limits derived from the discrete operators (issue 21, derived_limits.py), through
+# LAMMPS's Python module: the predictor-corrector's stability region, the lattice symbols'
+# continuum limits, the code's own operator (its Jacobian assembled from pair sph/quintic/viscous)
+# against the symbols at the lattice's wave vectors, and the derived limits against measured
+# edges (viscous: within 10% below; sound: the 4000-step edge where the growth rates put it)
+add_test(NAME stability.derived_limits
+  COMMAND ${SPHDEM_PYTHON} "${_stab_src}/test_derived_limits.py")
+set_tests_properties(stability.derived_limits PROPERTIES
+  LABELS "robustness;stability" TIMEOUT 300
+  ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")

@@ -1,0 +1,436 @@
+#!/usr/bin/env python3
+"""Time-step limits derived from the discrete operators (issue 21, item 1), against the measured
+stability edge (item 2), for the SPH fluid of pair sph/quintic/viscous on a periodic lattice.
+
+    derived_limits.py [--lattice sq|hex] [--N 12] [--c0 10] [--mu 1e-3] [--visc morris|full]
+                      [--steps 4000] [--no-lammps] [--no-measure] [--csv OUT]
+
+Three parts, each independent of the others:
+
+1. The integrator (fix sph/predcorr, KAU13 eq. 9-10, the single-evaluation predictor-corrector
+   of physics/sphdem_predcorr.h). For a rate-driven quantity y' = lambda y (v and rho) one step
+   maps (y_n, dt f_prev) by the matrix P(z) = [[1 + z, z/2], [z, z/2]], z = lambda dt: its
+   characteristic polynomial is m^2 - (1 + 3z/2) m + z/2. A step is stable where the spectral
+   radius of P(z) is at most 1. On the negative real axis (a decaying mode: viscosity) that is
+   -1 <= z <= 0: dt <= 1/|lambda|, half of forward Euler's. On the imaginary axis (an undamped
+   oscillation: sound) no step is stable: the principal root is 1 + z + z^2/2 - z^3/4 - z^4/8 +
+   ..., |m| = 1 + y^4/4 + O(y^6) for z = i y, a growth of (omega dt)^4 / 4 per step that only
+   damping can hold. pc_edge() gives, for any eigenvalue, the largest dt of the stable interval
+   that starts at dt = 0.
+
+2. The operators on a lattice (von Neumann): for a Fourier mode exp(i k.x) of (rho, v) about
+   rest, with V = m / rho0, F(r) = (1/r) dW/dr <= 0 and g(k) = sum_j V F(r_j) r_j sin(k.r_j)
+   over the neighbour offsets r_j (g -> -k as k -> 0),
+     continuity:  d rho/dt = i rho0 g.v        pressure:  dv/dt = i (c0^2 / rho0) g rho
+     Morris:      dv/dt = -nu Lm(k) v,  Lm(k) = 2 sum_j V |F(r_j)| (1 - cos k.r_j)
+     full tensor (stabiliser beta, trace factor tf): dv/dt = -nu [|g|^2 + (1 - tf) g g^T] v
+                  - beta nu [Lm(k) - (residual correction, computed by the sums)] v
+   symbol() builds the 3x3 matrix J(k) of (rho, vx, vy) by these sums (the full form's
+   stabiliser term too); its eigenvalues over the Brillouin zone are the spectrum.
+
+3. The same operator from the code (--lammps, the default): LAMMPS in-process builds the
+   lattice with pair sph/quintic/viscous and the Jacobian J = d(rates)/d(state) column by column
+   (each density and velocity component perturbed in turn, one 'run 0' each, the rates read from
+   drho and f/m). Its eigenvalues must be the symbol's (the test of both), and on a disordered
+   configuration, where no lattice formula holds, they are what the limit is derived from.
+
+The derived limit is dt* = min over eigenvalues of pc_edge(lambda). --measure finds the real
+edge: fix sph/predcorr runs of --steps steps from the lattice with a random velocity of 1e-6 c0,
+bisected over dt (unstable: the kinetic energy grows 10-fold or a value turns non-finite).
+Printed beside the rule-of-thumb limits of fix sph/predcorr (CFL 0.25 h/c0, viscous
+0.125 h^2/nu).
+"""
+import argparse
+import math
+import sys
+
+import numpy as np
+
+SIGMA2 = 7.0 / (478.0 * math.pi)
+
+
+# --- 1. the integrator ---------------------------------------------------------------------
+
+def pc_matrix(z):
+    """One step of the single-evaluation predictor-corrector on y' = lambda y, z = lambda dt,
+    acting on (y_n, dt * rate of the previous step)."""
+    return np.array([[1.0 + z, 0.5 * z], [z, 0.5 * z]], dtype=complex)
+
+
+def pc_radius(z):
+    """Spectral radius of pc_matrix(z): the largest root of m^2 - (1 + 3z/2) m + z/2."""
+    return float(max(abs(np.roots([1.0, -(1.0 + 1.5 * z), 0.5 * z]))))
+
+
+def pc_edge(lam, tol=1e-10):
+    """The largest dt such that every dt' in (0, dt] is stable for the eigenvalue lam (complex,
+    1/s): 0 for a mode that grows at once (Re lam >= 0, lam != 0, or purely imaginary), inf for
+    lam = 0."""
+    lam = complex(lam)
+    if lam == 0:
+        return math.inf
+    if lam.real >= 0.0:
+        return 0.0
+    # stable at small dt (|m| ~ 1 + Re z); scan outward on a log grid, then bisect the first exit
+    a = abs(lam)
+    grid = np.geomspace(1e-6 / a, 4.0 / a, 400)
+    prev = 0.0
+    for dt in grid:
+        if pc_radius(lam * dt) > 1.0 + 1e-13:
+            lo, hi = prev, dt
+            while hi - lo > tol * hi:
+                mid = 0.5 * (lo + hi)
+                if pc_radius(lam * mid) > 1.0 + 1e-13:
+                    hi = mid
+                else:
+                    lo = mid
+            return lo
+        prev = dt
+    return grid[-1]
+
+
+def verlet_edge(omega, zeta=0.0):
+    """Velocity Verlet (fix nve, DEM) on a spring of angular frequency omega with damping ratio
+    zeta: stable for omega dt < 2 (sqrt(1 + zeta^2) - zeta)."""
+    return 2.0 * (math.sqrt(1.0 + zeta * zeta) - zeta) / omega
+
+
+# --- 2. the lattice symbols ----------------------------------------------------------------
+
+def kernel_F(r, h):
+    """(1/r) dW/dr of the 2D quintic kernel (physics/sphdem_kernel_quintic.h), 1/m^4."""
+    R = r / h
+    t3, t2 = 3.0 - R, 2.0 - R
+    if R >= 3.0:
+        w = 0.0
+    elif R >= 2.0:
+        w = -5.0 * t3 ** 4 / R
+    elif R >= 1.0:
+        w = -5.0 * (t3 ** 4 - 6.0 * t2 ** 4) / R
+    else:
+        w = -120.0 + R * R * (120.0 - 50.0 * R)
+    return SIGMA2 / h ** 4 * w
+
+
+def lattice(kind, dx, N):
+    """Positions of an N x N periodic lattice (sq: square of spacing dx; hex: triangular, rows
+    dx sqrt(3)/2 apart, N even), the box lengths, and the area per particle."""
+    if kind == 'sq':
+        i, j = np.meshgrid(np.arange(N), np.arange(N), indexing='ij')
+        x = np.c_[(i.ravel() + 0.5) * dx, (j.ravel() + 0.5) * dx]
+        return x, (N * dx, N * dx), dx * dx
+    dy = dx * math.sqrt(3.0) / 2.0
+    i, j = np.meshgrid(np.arange(N), np.arange(N), indexing='ij')
+    x = np.c_[(i.ravel() + 0.25 + 0.5 * (j.ravel() % 2)) * dx, (j.ravel() + 0.5) * dy]
+    return x, (N * dx, N * dy), dx * dy
+
+
+def offsets(kind, dx, h):
+    """Neighbour offsets r_j of one lattice site within the support 3h (the site itself left
+    out)."""
+    n = int(math.ceil(3.0 * h / dx)) + 2
+    out = []
+    for a in range(-n, n + 1):
+        for b in range(-n, n + 1):
+            if kind == 'sq':
+                r = np.array([a * dx, b * dx])
+            else:
+                r = np.array([(a + 0.5 * (b % 2)) * dx, b * dx * math.sqrt(3.0) / 2.0])
+            d = math.hypot(*r)
+            if 0.0 < d < 3.0 * h:
+                out.append(r)
+    return np.array(out)
+
+
+def symbol(k, offs, V, h, rho0, c0, nu, visc='morris', beta=1.0, tf=1.0, F=None):
+    """The 3x3 matrix J(k) of (rho, vx, vy) for a Fourier mode exp(i k.x) about rest. The
+    full form's velocity gradient of the mode is G = -i g v^T (sum_j V d_a W v_ji^b), its
+    stabiliser acts on r_ij = v_ij - (G_i + G_j)^T x_ij / 2 with the pair weight of Morris."""
+    if F is None:
+        F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
+    kr = offs @ k
+    s, c = np.sin(kr), np.cos(kr)
+    g = (V * F * s) @ offs                                  # sum_j V F r_j sin(k.r_j)
+    Lm = 2.0 * np.sum(V * np.abs(F) * (1.0 - c))
+    J = np.zeros((3, 3), dtype=complex)
+    J[0, 1:] = 1j * rho0 * g
+    J[1:, 0] = 1j * c0 * c0 / rho0 * g
+    if visc == 'morris':
+        J[1:, 1:] = -nu * Lm * np.eye(2)
+        return J
+    # full tensor: dv/dt = -nu [|g|^2 v + (1 - tf) g (g.v)]
+    A = -nu * (np.dot(g, g) * np.eye(2) + (1.0 - tf) * np.outer(g, g))
+    # stabiliser: beta sum_j m_j 2 mu / rho0^2 F_ij r_ij, r_ij = v_ij - (G_i + G_j)^T x_ij / 2;
+    # for the mode, with x_ij = -r_j: v_ij = v (1 - e^{i k.r_j}), G_i = G, G_j = G e^{i k.r_j},
+    # (G_i + G_j)^T x_ij / 2 = -(1 + e^{i k.r_j}) / 2 (G^T r_j), G^T r_j = -i v (g.r_j)
+    e = np.exp(1j * kr)
+    coef = 2.0 * nu * V * F                                  # per neighbour, <= 0
+    # sum_j coef_j [(1 - e_j) v - i (1 + e_j)/2 (g.r_j) v]
+    S = np.sum(coef * ((1.0 - e) - 0.5j * (1.0 + e) * (offs @ g)))
+    A = A + beta * S * np.eye(2)
+    J[1:, 1:] = A
+    return J
+
+
+def brillouin(kind, dx, M=48):
+    """Wave vectors of an M x M grid over the Brillouin zone of the lattice."""
+    if kind == 'sq':
+        b1, b2 = np.array([2 * math.pi / dx, 0.0]), np.array([0.0, 2 * math.pi / dx])
+    else:
+        a1 = np.array([dx, 0.0])
+        a2 = np.array([0.5 * dx, dx * math.sqrt(3.0) / 2.0])
+        A = np.array([a1, a2])
+        B = 2 * math.pi * np.linalg.inv(A).T
+        b1, b2 = B[0], B[1]
+    u = np.arange(M) / M - 0.5    # includes the zone boundary (the Nyquist mode)
+    return [a * b1 + b * b2 for a in u for b in u]
+
+
+def symbol_spectrum(kind, dx, h, rho0, c0, nu, visc, beta=1.0, tf=1.0, M=48):
+    offs = offsets(kind, dx, h)
+    V = dx * dx if kind == 'sq' else dx * dx * math.sqrt(3.0) / 2.0
+    F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
+    ev = [np.linalg.eigvals(symbol(k, offs, V, h, rho0, c0, nu, visc, beta, tf, F))
+          for k in brillouin(kind, dx, M)]
+    return np.concatenate(ev)
+
+
+def pc_radius_vec(z):
+    """pc_radius for an array of z: the larger modulus of the roots of
+    m^2 - (1 + 3z/2) m + z/2, by the quadratic formula."""
+    z = np.asarray(z, dtype=complex)
+    T = 1.0 + 1.5 * z
+    d = np.sqrt(T * T - 2.0 * z)
+    return np.maximum(np.abs(0.5 * (T + d)), np.abs(0.5 * (T - d)))
+
+
+def derived_dt(eigs, tol=1e-10):
+    """The largest dt such that every step dt' <= dt is stable for every eigenvalue (pc_edge
+    of the whole spectrum at once); eigenvalues below 1e-9 of the largest (rest modes) are
+    skipped."""
+    eigs = np.asarray(eigs, dtype=complex).ravel()
+    scale = np.max(np.abs(eigs))
+    eigs = eigs[np.abs(eigs) >= 1e-9 * scale]
+    if eigs.size == 0:
+        return math.inf
+    if np.any(eigs.real >= 0.0):
+        return 0.0
+
+    def bad(dt):
+        return bool(np.any(pc_radius_vec(eigs * dt) > 1.0 + 1e-13))
+
+    grid = np.geomspace(1e-6 / scale, 4.0 / scale, 200)
+    prev = 0.0
+    for dt in grid:
+        if bad(dt):
+            lo, hi = prev, dt
+            while hi - lo > tol * hi:
+                mid = 0.5 * (lo + hi)
+                if bad(mid):
+                    hi = mid
+                else:
+                    lo = mid
+            return lo
+        prev = dt
+    return grid[-1]
+
+
+def run_edge(eigs, nsteps, growth, lo, hi):
+    """The largest dt in [lo, hi] at which no eigencomponent grows by more than the factor
+    ``growth`` in amplitude over nsteps steps (spectral radius^nsteps <= growth): the edge a
+    run of finite length sees, above the strict limit derived_dt when the fastest-growing modes
+    are weakly unstable (sound)."""
+    eigs = np.asarray(eigs, dtype=complex).ravel()
+    target = math.log(growth) / nsteps
+
+    def rate(dt):
+        return float(np.max(np.log(pc_radius_vec(eigs * dt))))
+
+    if rate(hi) <= target:
+        return hi
+    if rate(lo) > target:
+        return lo
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if rate(mid) > target:
+            hi = mid
+        else:
+            lo = mid
+    return lo
+
+
+def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0):
+    """The symbol's eigenvalues at the wave vectors of an N x N periodic square lattice (the
+    modes a run in that box has)."""
+    if kind != 'sq':
+        raise ValueError('box_spectrum: square lattices only')
+    offs = offsets(kind, dx, h)
+    F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
+    L = N * dx
+    ev = [np.linalg.eigvals(symbol(2 * math.pi * np.array([n1, n2]) / L, offs, dx * dx, h, rho0,
+                                   c0, nu, visc, beta, tf, F))
+          for n1 in range(N) for n2 in range(N)]
+    return np.concatenate(ev)
+
+
+# --- 3. the code's operator, and the measured edge ------------------------------------------
+
+def lammps_scene(kind, N, c0, mu, visc, hfac=1.0, rho0=1000.0, L=1.0e-3, disorder=0.0, seed=1):
+    from lammps import lammps
+    lmp = lammps(cmdargs=['-log', 'none', '-screen', 'none', '-nocite'])
+    dx = L / N
+    x, (Lx, Ly), area = lattice(kind, dx, N)
+    rng = np.random.default_rng(seed)
+    x = x + disorder * dx * rng.uniform(-1.0, 1.0, x.shape)
+    cmds = f"""
+units si
+dimension 2
+atom_style sph
+boundary p p p
+comm_modify vel yes
+atom_modify map array
+neighbor {0.3 * dx} bin
+neigh_modify every 1 delay 0 check yes
+region box block 0 {Lx} 0 {Ly} -0.5e-3 0.5e-3
+create_box 1 box
+"""
+    lmp.commands_string(cmds)
+    for xi in x:
+        lmp.command(f'create_atoms 1 single {xi[0] % Lx:.17g} {xi[1] % Ly:.17g} 0.0 units box')
+    lmp.commands_string(f"""
+mass 1 {rho0 * area}
+set group all sph/rho {rho0}
+pair_style sph/quintic/viscous viscosity {visc}
+pair_coeff 1 1 {rho0} {c0} {mu} {hfac * dx} gamma 1
+timestep 1.0e-12
+run 0
+""")
+    return lmp, dict(dx=dx, h=hfac * dx, area=area, rho0=rho0, n=len(x), m=rho0 * area)
+
+
+def lammps_jacobian(lmp, p, eps_rho=1e-6, eps_v=1e-6):
+    """d(drho, a)/d(rho, v) at rest, column by column (state order rho_0..n-1, vx_0.., vy_0..;
+    atoms in id order)."""
+    n, rho0, m = p['n'], p['rho0'], p['m']
+    nlocal = n
+
+    def rates():
+        lmp.command('run 0')
+        drho = np.array(lmp.numpy.extract_atom('drho')[:nlocal], dtype=float)
+        f = np.array(lmp.numpy.extract_atom('f')[:nlocal, :2], dtype=float)
+        ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
+        o = np.argsort(ids)
+        return np.r_[drho[o], f[o, 0] / m, f[o, 1] / m]
+
+    ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
+    order = np.argsort(ids)
+    rho = lmp.numpy.extract_atom('rho')
+    v = lmp.numpy.extract_atom('v')
+    base = rates()
+    J = np.zeros((3 * n, 3 * n))
+    for col in range(3 * n):
+        q, kind = col % n, col // n
+        a = order[q]
+        if kind == 0:
+            rho[a] = rho0 + eps_rho * rho0
+            J[:, col] = (rates() - base) / (eps_rho * rho0)
+            rho[a] = rho0
+        else:
+            v[a, kind - 1] = eps_v
+            J[:, col] = (rates() - base) / eps_v
+            v[a, kind - 1] = 0.0
+    return J
+
+
+def measured_edge(kind, N, c0, mu, visc, steps, lo, hi, hfac=1.0, seed=1, disorder=0.0,
+                  rounds=10):
+    """Bisection over dt of fix sph/predcorr runs from rest plus a random velocity of 1e-6 c0:
+    unstable when the kinetic energy grows 10-fold over the run or turns non-finite."""
+    def unstable(dt):
+        lmp, p = lammps_scene(kind, N, c0, mu, visc, hfac, disorder=disorder, seed=seed)
+        rng = np.random.default_rng(seed + 7)
+        v = lmp.numpy.extract_atom('v')
+        v[:p['n'], :2] = 1e-6 * c0 * rng.standard_normal((p['n'], 2))
+        lmp.commands_string(f"""
+fix int all sph/predcorr
+thermo_style custom step ke
+timestep {dt}
+run 0
+""")
+        ke0 = lmp.get_thermo('ke')
+        try:
+            lmp.command(f'run {steps}')
+            ke1 = lmp.get_thermo('ke')
+        except Exception:    # LAMMPS stopped the run (lost atoms): unstable
+            ke1 = math.inf
+        lmp.close()
+        return not (math.isfinite(ke1) and ke1 <= 10.0 * ke0)
+
+    if unstable(lo):
+        return lo, 'unstable at the lower bound'
+    if not unstable(hi):
+        return hi, 'stable at the upper bound'
+    for _ in range(rounds):
+        mid = math.sqrt(lo * hi)
+        if unstable(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, f'between {lo:.4g} and {hi:.4g}'
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--lattice', default='sq', choices=['sq', 'hex'])
+    ap.add_argument('--N', type=int, default=12)
+    ap.add_argument('--c0', type=float, default=10.0)
+    ap.add_argument('--mu', type=float, default=1e-3)
+    ap.add_argument('--visc', default='morris', choices=['morris', 'full'])
+    ap.add_argument('--disorder', type=float, default=0.0)
+    ap.add_argument('--steps', type=int, default=4000)
+    ap.add_argument('--no-lammps', action='store_true')
+    ap.add_argument('--no-measure', action='store_true')
+    a = ap.parse_args(argv)
+    rho0, L = 1000.0, 1.0e-3
+    dx = L / a.N
+    h = dx
+    nu = a.mu / rho0
+    dt_cfl, dt_vis = 0.25 * h / a.c0, (0.125 * h * h / nu if nu > 0 else math.inf)
+    print(f'lattice {a.lattice} N {a.N} dx {dx:.4g} h/dx 1 c0 {a.c0:g} mu {a.mu:g} '
+          f'({a.visc}); rule of thumb: CFL {dt_cfl:.4g} s, viscous {dt_vis:.4g} s')
+    # the trace factor of pair sph/quintic/viscous's default, 2/3
+    ev_sym = symbol_spectrum(a.lattice, dx, h, rho0, a.c0, nu, a.visc, tf=2.0 / 3.0)
+    dsym = derived_dt(ev_sym)
+    print(f'symbol: max |Im| {np.max(np.abs(ev_sym.imag)):.6g} 1/s (sound: c0 max|g| ), '
+          f'max |Re| {np.max(np.abs(ev_sym.real)):.6g} 1/s; derived dt {dsym:.4g} s '
+          f'= {dsym / min(dt_cfl, dt_vis):.3f} x the rule of thumb')
+    if not a.no_lammps:
+        lmp, p = lammps_scene(a.lattice, a.N, a.c0, a.mu, a.visc, disorder=a.disorder)
+        J = lammps_jacobian(lmp, p)
+        lmp.close()
+        ev = np.linalg.eigvals(J)
+        dl = derived_dt(ev)
+        print(f'code operator: max |Im| {np.max(np.abs(ev.imag)):.6g}, max |Re| '
+              f'{np.max(np.abs(ev.real)):.6g}; derived dt {dl:.4g} s '
+              f'= {dl / min(dt_cfl, dt_vis):.3f} x the rule of thumb')
+    if not a.no_measure:
+        ref = min(dt_cfl, dt_vis)
+        if a.lattice == 'sq' and a.disorder == 0.0:
+            # what the linear analysis expects of a run of this length: the random start puts a
+            # share between all and 1/(3 n) of the kinetic energy in the fastest-growing modes,
+            # so a 10-fold rise of the kinetic energy is an amplitude growth of sqrt(10) to
+            # sqrt(30 n) there
+            evb = box_spectrum('sq', a.N, dx, h, rho0, a.c0, nu, a.visc)
+            e1 = run_edge(evb, a.steps, math.sqrt(10.0), 0.1 * ref, 10.0 * ref)
+            e2 = run_edge(evb, a.steps, math.sqrt(30.0 * a.N * a.N), 0.1 * ref, 10.0 * ref)
+            print(f'expected edge of a {a.steps}-step run: {e1 / ref:.3f} to {e2 / ref:.3f} x the '
+                  f'rule of thumb (strict limit of the box modes {derived_dt(evb) / ref:.3f})')
+        edge, how = measured_edge(a.lattice, a.N, a.c0, a.mu, a.visc, a.steps, 0.5 * ref,
+                                  8.0 * ref, disorder=a.disorder)
+        print(f'measured edge ({a.steps} steps): {edge:.4g} s = {edge / ref:.3f} x the rule of '
+              f'thumb ({how})')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""Tests of derived_limits.py (issue 21): the predictor-corrector's stability region, the
+lattice symbols' continuum limits, the code's own operator against the symbols at the
+lattice's wave vectors, and the derived viscous limit against the measured edge.
+
+    test_derived_limits.py [--no-lammps]
+
+Each check prints PASS or FAIL (sphdem.report); exit 1 if any fails.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
+import derived_limits as dl  # noqa: E402
+from sphdem import report  # noqa: E402
+
+
+def discrete_spectrum(kind, N, dx, h, rho0, c0, nu, visc):
+    """The symbol's eigenvalues at the N x N wave vectors of the periodic square lattice."""
+    offs = dl.offsets(kind, dx, h)
+    F = np.array([dl.kernel_F(math.hypot(*r), h) for r in offs])
+    L = N * dx
+    ev = []
+    for n1 in range(N):
+        for n2 in range(N):
+            k = 2 * math.pi * np.array([n1, n2]) / L
+            ev.append(np.linalg.eigvals(dl.symbol(k, offs, dx * dx, h, rho0, c0, nu, visc,
+                                                  1.0, 2.0 / 3.0, F)))
+    return np.concatenate(ev)
+
+
+def match(a, b):
+    """Largest distance from an eigenvalue of a to the nearest of b, over the largest |b|."""
+    a, b = np.asarray(a), np.asarray(b)
+    return max(np.min(np.abs(b - x)) for x in a) / np.max(np.abs(b))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument('--no-lammps', action='store_true')
+    a = ap.parse_args(argv)
+    checks = []
+    # 1. the integrator: decay edge z = -1, no stable step on the imaginary axis (growth y^4/4)
+    checks.append(('PC: decay edge |z| (1)', abs(dl.pc_edge(-1.0) - 1.0), 1e-8))
+    checks.append(('PC: dt edge of lambda = -250/s, times 250 (1)',
+                   abs(dl.pc_edge(-250.0) * 250.0 - 1.0), 1e-8))
+    checks.append(('PC: edge of a purely imaginary eigenvalue (0)', dl.pc_edge(3.0j), 0.0))
+    y = 0.05
+    checks.append(('PC: (|m(iy)| - 1) / (y^4/4) - 1 at y = 0.05',
+                   abs((dl.pc_radius(1j * y) - 1.0) / (y ** 4 / 4.0) - 1.0), 0.01))
+    z = 1e-3 * (0.3 + 0.4j)
+    m = max(np.roots([1.0, -(1.0 + 1.5 * z), 0.5 * z]), key=abs)
+    checks.append(('PC: principal root against e^z, over |z|^3 (second order: 1/4 + 1/6)',
+                   abs(abs(m - np.exp(z)) / abs(z) ** 3 - 5.0 / 12.0), 0.01))
+    checks.append(('PC: vectorised radius against np.roots',
+                   max(abs(dl.pc_radius_vec(zz) - dl.pc_radius(zz))
+                       for zz in (-0.7, -1.3 + 0.2j, 0.4j, -0.01 + 0.9j)), 1e-12))
+    checks.append(('Verlet: omega dt edge 2 (undamped), 2 (sqrt(2) - 1) at zeta 1',
+                   max(abs(dl.verlet_edge(1.0) - 2.0),
+                       abs(dl.verlet_edge(1.0, 1.0) - 2.0 * (math.sqrt(2.0) - 1.0))), 1e-12))
+    # 2. the symbols' continuum limits: g(k) -> -k (grad_i W_ij = x_ij F points from j to i: the
+    # sum is minus the gradient's symbol) and Lm(k) -> |k|^2, at k = 0.05 / h, on both lattices
+    for kind in ('sq', 'hex'):
+        dx = 1.0
+        offs = dl.offsets(kind, dx, dx)
+        V = dx * dx if kind == 'sq' else dx * dx * math.sqrt(3.0) / 2.0
+        k = np.array([0.05, 0.02])
+        J = dl.symbol(k, offs, V, dx, 1.0, 1.0, 1.0, 'morris')
+        g = J[0, 1:].imag                       # i rho0 g with rho0 = 1
+        Lm = -J[1, 1].real                      # nu Lm with nu = 1
+        checks.append((f'{kind}: |-g(k)/k - 1| at k h = 0.054', float(np.max(np.abs(-g / k - 1.0))),
+                       0.01))
+        checks.append((f'{kind}: |Lm(k)/k^2 - 1| at k h = 0.054', abs(Lm / np.dot(k, k) - 1.0), 0.03))
+    if not a.no_lammps:
+        # 3. the code's operator (LAMMPS, pair sph/quintic/viscous) on an 8 x 8 periodic lattice:
+        # its eigenvalues are the symbol's at the lattice's 64 wave vectors
+        N, c0, rho0 = 8, 10.0, 1000.0
+        for visc, mu in (('morris', 1e-3), ('full', 1e-3), ('morris', 10.0), ('full', 10.0)):
+            lmp, p = dl.lammps_scene('sq', N, c0, mu, visc)
+            ev = np.linalg.eigvals(dl.lammps_jacobian(lmp, p))
+            lmp.close()
+            sym = discrete_spectrum('sq', N, p['dx'], p['h'], rho0, c0, mu / rho0, visc)
+            checks.append((f'code operator = symbol, {visc}, mu {mu:g} (mismatch / max|lambda|)',
+                           max(match(ev, sym), match(sym, ev)), 1e-4))
+        # 4. the derived viscous limit against the measured edge (N = 12, 4000 steps): below it,
+        # within 10%
+        N, mu = 12, 10.0
+        dx = 1.0e-3 / N
+        ev = dl.symbol_spectrum('sq', dx, dx, rho0, c0, mu / rho0, 'morris')
+        dstar = dl.derived_dt(ev)
+        edge, how = dl.measured_edge('sq', N, c0, mu, 'morris', 4000, 0.5 * dstar, 2.0 * dstar)
+        print(f'viscous-limited: derived {dstar:.5g} s, measured edge {edge:.5g} s ({how})')
+        checks.append(('viscous: (edge - derived) / edge, in [0, 0.1]',
+                       abs((edge - dstar) / edge - 0.05), 0.05))
+        # 5. sound (c0 10, mu 1e-3: CFL-limited): no strict limit at the rule of thumb; the
+        # strict one (box modes) lies below it, and a 4000-step run's edge lies where the
+        # linear growth rates put it (amplitude growth sqrt(10) to sqrt(30 n), derived_limits.py)
+        mu = 1e-3
+        ref = 0.25 * dx / c0
+        evb = dl.box_spectrum('sq', N, dx, dx, rho0, c0, mu / rho0, 'morris')
+        strict = dl.derived_dt(evb)
+        e1 = dl.run_edge(evb, 4000, math.sqrt(10.0), 0.1 * ref, 10.0 * ref)
+        e2 = dl.run_edge(evb, 4000, math.sqrt(30.0 * N * N), 0.1 * ref, 10.0 * ref)
+        edge, how = dl.measured_edge('sq', N, c0, mu, 'morris', 4000, 0.5 * ref, 4.0 * ref)
+        print(f'sound: strict {strict / ref:.3f}, expected {e1 / ref:.3f} to {e2 / ref:.3f}, measured '
+              f'{edge / ref:.3f} x the CFL rule of thumb ({how})')
+        checks.append(('sound: strict limit / CFL rule of thumb (below 1)', strict / ref, 0.99))
+        checks.append(('sound: measured edge outside [expected low, high] (0)',
+                       max(0.0, e1 - edge, edge - e2) / ref, 0.0))
+    return report(checks, fmt='.3g')
+
+
+if __name__ == '__main__':
+    sys.exit(main())
