@@ -142,7 +142,7 @@ def offsets(kind, dx, h):
     return np.array(out)
 
 
-def symbol(k, offs, V, h, rho0, c0, nu, visc='morris', beta=1.0, tf=1.0, F=None):
+def symbol(k, offs, V, h, rho0, c0, nu, visc='morris', beta=1.0, tf=1.0, F=None, delta=0.0):
     """The 3x3 matrix J(k) of (rho, vx, vy) for a Fourier mode exp(i k.x) about rest. The
     full form's velocity gradient of the mode is G = -i g v^T (sum_j V d_a W v_ji^b), its
     stabiliser acts on r_ij = v_ij - (G_i + G_j)^T x_ij / 2 with the pair weight of Morris."""
@@ -153,6 +153,8 @@ def symbol(k, offs, V, h, rho0, c0, nu, visc='morris', beta=1.0, tf=1.0, F=None)
     g = (V * F * s) @ offs                                  # sum_j V F r_j sin(k.r_j)
     Lm = 2.0 * np.sum(V * np.abs(F) * (1.0 - c))
     J = np.zeros((3, 3), dtype=complex)
+    # density diffusion (delta-SPH): drho_i/dt += 2 delta h c0 sum_j V (rho_j - rho_i) |F|
+    J[0, 0] = -delta * h * c0 * Lm
     J[0, 1:] = 1j * rho0 * g
     J[1:, 0] = 1j * c0 * c0 / rho0 * g
     if visc == 'morris':
@@ -186,11 +188,11 @@ def brillouin(kind, dx, M=48):
     return [a * b1 + b * b2 for a in u for b in u]
 
 
-def symbol_spectrum(kind, dx, h, rho0, c0, nu, visc, beta=1.0, tf=1.0, M=48):
+def symbol_spectrum(kind, dx, h, rho0, c0, nu, visc, beta=1.0, tf=1.0, M=48, delta=0.0):
     offs = offsets(kind, dx, h)
     V = dx * dx if kind == 'sq' else dx * dx * math.sqrt(3.0) / 2.0
     F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
-    ev = [np.linalg.eigvals(symbol(k, offs, V, h, rho0, c0, nu, visc, beta, tf, F))
+    ev = [np.linalg.eigvals(symbol(k, offs, V, h, rho0, c0, nu, visc, beta, tf, F, delta))
           for k in brillouin(kind, dx, M)]
     return np.concatenate(ev)
 
@@ -259,7 +261,7 @@ def run_edge(eigs, nsteps, growth, lo, hi):
     return lo
 
 
-def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0):
+def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0, delta=0.0):
     """The symbol's eigenvalues at the wave vectors of an N x N periodic square lattice (the
     modes a run in that box has)."""
     if kind != 'sq':
@@ -268,14 +270,15 @@ def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0):
     F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
     L = N * dx
     ev = [np.linalg.eigvals(symbol(2 * math.pi * np.array([n1, n2]) / L, offs, dx * dx, h, rho0,
-                                   c0, nu, visc, beta, tf, F))
+                                   c0, nu, visc, beta, tf, F, delta))
           for n1 in range(N) for n2 in range(N)]
     return np.concatenate(ev)
 
 
 # --- 3. the code's operator, and the measured edge ------------------------------------------
 
-def lammps_scene(kind, N, c0, mu, visc, hfac=1.0, rho0=1000.0, L=1.0e-3, disorder=0.0, seed=1):
+def lammps_scene(kind, N, c0, mu, visc, hfac=1.0, rho0=1000.0, L=1.0e-3, disorder=0.0, seed=1,
+                 delta=0.0):
     from lammps import lammps
     lmp = lammps(cmdargs=['-log', 'none', '-screen', 'none', '-nocite'])
     dx = L / N
@@ -300,7 +303,7 @@ create_box 1 box
     lmp.commands_string(f"""
 mass 1 {rho0 * area}
 set group all sph/rho {rho0}
-pair_style sph/quintic/viscous viscosity {visc}
+pair_style sph/quintic/viscous viscosity {visc} density_diffusion {delta}
 pair_coeff 1 1 {rho0} {c0} {mu} {hfac * dx} gamma 1
 timestep 1.0e-12
 run 0
@@ -343,11 +346,12 @@ def lammps_jacobian(lmp, p, eps_rho=1e-6, eps_v=1e-6):
 
 
 def measured_edge(kind, N, c0, mu, visc, steps, lo, hi, hfac=1.0, seed=1, disorder=0.0,
-                  rounds=10):
+                  rounds=10, delta=0.0):
     """Bisection over dt of fix sph/predcorr runs from rest plus a random velocity of 1e-6 c0:
     unstable when the kinetic energy grows 10-fold over the run or turns non-finite."""
     def unstable(dt):
-        lmp, p = lammps_scene(kind, N, c0, mu, visc, hfac, disorder=disorder, seed=seed)
+        lmp, p = lammps_scene(kind, N, c0, mu, visc, hfac, disorder=disorder, seed=seed,
+                              delta=delta)
         rng = np.random.default_rng(seed + 7)
         v = lmp.numpy.extract_atom('v')
         v[:p['n'], :2] = 1e-6 * c0 * rng.standard_normal((p['n'], 2))
@@ -387,6 +391,7 @@ def main(argv=None):
     ap.add_argument('--mu', type=float, default=1e-3)
     ap.add_argument('--visc', default='morris', choices=['morris', 'full'])
     ap.add_argument('--disorder', type=float, default=0.0)
+    ap.add_argument('--ddiff', type=float, default=0.0, help='density_diffusion delta')
     ap.add_argument('--steps', type=int, default=4000)
     ap.add_argument('--no-lammps', action='store_true')
     ap.add_argument('--no-measure', action='store_true')
@@ -399,13 +404,15 @@ def main(argv=None):
     print(f'lattice {a.lattice} N {a.N} dx {dx:.4g} h/dx 1 c0 {a.c0:g} mu {a.mu:g} '
           f'({a.visc}); rule of thumb: CFL {dt_cfl:.4g} s, viscous {dt_vis:.4g} s')
     # the trace factor of pair sph/quintic/viscous's default, 2/3
-    ev_sym = symbol_spectrum(a.lattice, dx, h, rho0, a.c0, nu, a.visc, tf=2.0 / 3.0)
+    ev_sym = symbol_spectrum(a.lattice, dx, h, rho0, a.c0, nu, a.visc, tf=2.0 / 3.0,
+                             delta=a.ddiff)
     dsym = derived_dt(ev_sym)
     print(f'symbol: max |Im| {np.max(np.abs(ev_sym.imag)):.6g} 1/s (sound: c0 max|g| ), '
           f'max |Re| {np.max(np.abs(ev_sym.real)):.6g} 1/s; derived dt {dsym:.4g} s '
           f'= {dsym / min(dt_cfl, dt_vis):.3f} x the rule of thumb')
     if not a.no_lammps:
-        lmp, p = lammps_scene(a.lattice, a.N, a.c0, a.mu, a.visc, disorder=a.disorder)
+        lmp, p = lammps_scene(a.lattice, a.N, a.c0, a.mu, a.visc, disorder=a.disorder,
+                              delta=a.ddiff)
         J = lammps_jacobian(lmp, p)
         lmp.close()
         ev = np.linalg.eigvals(J)
@@ -420,13 +427,13 @@ def main(argv=None):
             # share between all and 1/(3 n) of the kinetic energy in the fastest-growing modes,
             # so a 10-fold rise of the kinetic energy is an amplitude growth of sqrt(10) to
             # sqrt(30 n) there
-            evb = box_spectrum('sq', a.N, dx, h, rho0, a.c0, nu, a.visc)
+            evb = box_spectrum('sq', a.N, dx, h, rho0, a.c0, nu, a.visc, delta=a.ddiff)
             e1 = run_edge(evb, a.steps, math.sqrt(10.0), 0.1 * ref, 10.0 * ref)
             e2 = run_edge(evb, a.steps, math.sqrt(30.0 * a.N * a.N), 0.1 * ref, 10.0 * ref)
             print(f'expected edge of a {a.steps}-step run: {e1 / ref:.3f} to {e2 / ref:.3f} x the '
                   f'rule of thumb (strict limit of the box modes {derived_dt(evb) / ref:.3f})')
         edge, how = measured_edge(a.lattice, a.N, a.c0, a.mu, a.visc, a.steps, 0.5 * ref,
-                                  8.0 * ref, disorder=a.disorder)
+                                  8.0 * ref, disorder=a.disorder, delta=a.ddiff)
         print(f'measured edge ({a.steps} steps): {edge:.4g} s = {edge / ref:.3f} x the rule of '
               f'thumb ({how})')
     return 0

@@ -113,6 +113,15 @@ def main(argv=None):
         checks.append(('sound: strict limit / CFL rule of thumb (below 1)', strict / ref, 0.99))
         checks.append(('sound: measured edge outside [expected low, high] (0)',
                        max(0.0, e1 - edge, edge - e2) / ref, 0.0))
+        # 6. sound with density diffusion (delta 0.1): the diffusion damps the acoustic modes, and
+        # the strict limit becomes a real edge: derived within 10% below the measured one
+        evd = dl.box_spectrum('sq', N, dx, dx, rho0, c0, mu / rho0, 'morris', delta=0.1)
+        dd = dl.derived_dt(evd)
+        edge, how = dl.measured_edge('sq', N, c0, mu, 'morris', 4000, 0.5 * dd, 2.0 * dd, delta=0.1)
+        print(f'sound, density diffusion 0.1: derived {dd / ref:.3f}, measured {edge / ref:.3f} x the '
+              f'CFL rule of thumb ({how})')
+        checks.append(('sound + diffusion: (edge - derived) / edge, in [0, 0.1]',
+                       abs((edge - dd) / edge - 0.05), 0.05))
     return report(checks, fmt='.3g')
 
 
