@@ -65,28 +65,11 @@ def pc_radius(z):
 def pc_edge(lam, tol=1e-10):
     """The largest dt such that every dt' in (0, dt] is stable for the eigenvalue lam (complex,
     1/s): 0 for a mode that grows at once (Re lam >= 0, lam != 0, or purely imaginary), inf for
-    lam = 0."""
+    lam = 0 (derived_dt of the one eigenvalue)."""
     lam = complex(lam)
     if lam == 0:
         return math.inf
-    if lam.real >= 0.0:
-        return 0.0
-    # stable at small dt (|m| ~ 1 + Re z); scan outward on a log grid, then bisect the first exit
-    a = abs(lam)
-    grid = np.geomspace(1e-6 / a, 4.0 / a, 400)
-    prev = 0.0
-    for dt in grid:
-        if pc_radius(lam * dt) > 1.0 + 1e-13:
-            lo, hi = prev, dt
-            while hi - lo > tol * hi:
-                mid = 0.5 * (lo + hi)
-                if pc_radius(lam * mid) > 1.0 + 1e-13:
-                    hi = mid
-                else:
-                    lo = mid
-            return lo
-        prev = dt
-    return grid[-1]
+    return derived_dt([lam], tol)
 
 
 def verlet_edge(omega, zeta=0.0):
