@@ -42,7 +42,9 @@ Printed beside the rule-of-thumb limits of fix sph/predcorr (CFL 0.25 h/c0, visc
 """
 import argparse
 import math
+import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -294,38 +296,108 @@ run 0
     return lmp, dict(dx=dx, h=hfac * dx, area=area, rho0=rho0, n=len(x), m=rho0 * area)
 
 
-def lammps_jacobian(lmp, p, eps_rho=1e-6, eps_v=1e-6):
-    """d(drho, a)/d(rho, v) at rest, column by column (state order rho_0..n-1, vx_0.., vy_0..;
-    atoms in id order)."""
-    n, rho0, m = p['n'], p['rho0'], p['m']
-    nlocal = n
+def lammps_jacobian(lmp, p, eps_rho=1e-6, eps_v=1e-6, types=None):
+    """d(drho, a)/d(rho, v) at the current state, column by column, over the atoms of the given
+    types (all if None): state order rho, vx, vy of those atoms in id order. The rates of the
+    unperturbed state are subtracted (a state at rest has none). One rank."""
+    nlocal = lmp.extract_global('nlocal')
+    ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
+    typ = np.array(lmp.numpy.extract_atom('type')[:nlocal])
+    sel = np.ones(nlocal, bool) if types is None else np.isin(typ, types)
+    order = np.where(sel)[0][np.argsort(ids[sel])]
+    n = len(order)
+    rmass = lmp.numpy.extract_atom('rmass') if lmp.extract_setting('rmass_flag') else None
+    m = (np.array(rmass[:nlocal])[order] if rmass is not None
+         else np.array([lmp.extract_atom('mass')[t] for t in typ[order]]))
+    rho = lmp.numpy.extract_atom('rho')
+    v = lmp.numpy.extract_atom('v')
+    rho_ref = np.array(rho[:nlocal])[order]
 
     def rates():
         lmp.command('run 0')
         drho = np.array(lmp.numpy.extract_atom('drho')[:nlocal], dtype=float)
         f = np.array(lmp.numpy.extract_atom('f')[:nlocal, :2], dtype=float)
-        ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
-        o = np.argsort(ids)
-        return np.r_[drho[o], f[o, 0] / m, f[o, 1] / m]
+        return np.r_[drho[order], f[order, 0] / m, f[order, 1] / m]
 
-    ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
-    order = np.argsort(ids)
-    rho = lmp.numpy.extract_atom('rho')
-    v = lmp.numpy.extract_atom('v')
     base = rates()
     J = np.zeros((3 * n, 3 * n))
     for col in range(3 * n):
         q, kind = col % n, col // n
         a = order[q]
         if kind == 0:
-            rho[a] = rho0 + eps_rho * rho0
-            J[:, col] = (rates() - base) / (eps_rho * rho0)
-            rho[a] = rho0
+            d = eps_rho * rho_ref[q]
+            rho[a] = rho_ref[q] + d
+            J[:, col] = (rates() - base) / d
+            rho[a] = rho_ref[q]
         else:
-            v[a, kind - 1] = eps_v
+            v0 = v[a, kind - 1]
+            v[a, kind - 1] = v0 + eps_v
             J[:, col] = (rates() - base) / eps_v
-            v[a, kind - 1] = 0.0
+            v[a, kind - 1] = v0
+    if p is not None:
+        p['n'] = n
+        p['dof_type'] = np.tile(typ[order], 3)
     return J
+
+
+def mixed_amplification(J, pc, dt):
+    """One step of the linear system y' = J y (velocities and densities at fixed positions)
+    with the predictor-corrector on the DOFs where pc is True and LAMMPS's velocity Verlet
+    (fix nve) on the others, acting on (y_n, the rates of the previous force evaluation r):
+    both evaluate the rates at y_h = y + dt r / 2; the predictor-corrector then sets
+    y' = y + dt r', velocity Verlet y' = y_h + dt r' / 2."""
+    n = J.shape[0]
+    I = np.eye(n)
+    Rn_y, Rn_r = J, 0.5 * dt * J                     # r' = J y + (dt/2) J r
+    Y_y = I + dt * Rn_y                              # PC rows
+    Y_r = dt * Rn_r
+    ver = ~np.asarray(pc)
+    Y_y[ver] = (I + 0.5 * dt * Rn_y)[ver]            # Verlet rows: y + dt/2 r + dt/2 r'
+    Y_r[ver] = (0.5 * dt * I + 0.5 * dt * Rn_r)[ver]
+    return np.block([[Y_y, Y_r], [Rn_y, Rn_r]])
+
+
+def mixed_dt(J, pc, lo, hi, rounds=30):
+    """The largest dt in [lo, hi] with the spectral radius of mixed_amplification at most 1
+    (bisection; stable at lo is assumed and checked)."""
+    def bad(dt):
+        return np.max(np.abs(np.linalg.eigvals(mixed_amplification(J, pc, dt)))) > 1.0 + 1e-9
+
+    if bad(lo):
+        return lo
+    if not bad(hi):
+        return hi
+    for _ in range(rounds):
+        mid = math.sqrt(lo * hi)
+        if bad(mid):
+            hi = mid
+        else:
+            lo = mid
+        if hi / lo < 1.0 + 1e-4:
+            break
+    return lo
+
+
+def deck_scene(deck, variables, workdir):
+    """A deck, in-process, up to its first 'run' of a number of steps other than 0 (a line
+    starting with 'run'), then 'run 0': the configuration the deck would start its run from.
+    Runs in workdir (the deck's output files go there)."""
+    from lammps import lammps
+    args = ['-log', 'none', '-screen', 'none', '-nocite']
+    for k, val in variables.items():
+        args += ['-var', k, str(val)]
+    lines = open(deck).read().split('\n')
+    cut = next(i for i, ln in enumerate(lines)
+               if ln.startswith('run ') and ln.split()[1] not in ('0',))
+    here = os.getcwd()
+    os.chdir(workdir)
+    try:
+        lmp = lammps(cmdargs=args)
+        lmp.commands_string('\n'.join(lines[:cut]))
+        lmp.command('run 0')
+    finally:
+        os.chdir(here)
+    return lmp
 
 
 def measured_edge(kind, N, c0, mu, visc, steps, lo, hi, hfac=1.0, seed=1, disorder=0.0,
@@ -375,10 +447,21 @@ def main(argv=None):
     ap.add_argument('--visc', default='morris', choices=['morris', 'full'])
     ap.add_argument('--disorder', type=float, default=0.0)
     ap.add_argument('--ddiff', type=float, default=0.0, help='density_diffusion delta')
+    ap.add_argument('--deck', default=None,
+                    help='derive the limit of this deck\'s configuration instead (its fluid: --types)')
+    ap.add_argument('--types', default='1', help='with --deck: the types whose density and '
+                    'velocity enter, e.g. 1 (the fluid) or 1,2,3')
+    ap.add_argument('--verlet-types', default='',
+                    help='with --deck: of those, the types integrated by fix nve (velocity '
+                    'Verlet) instead of fix sph/predcorr, e.g. the plates 2,3,4,5')
+    ap.add_argument('--var', nargs=2, action='append', default=[], metavar=('NAME', 'VALUE'),
+                    help='with --deck: a deck variable')
     ap.add_argument('--steps', type=int, default=4000)
     ap.add_argument('--no-lammps', action='store_true')
     ap.add_argument('--no-measure', action='store_true')
     a = ap.parse_args(argv)
+    if a.deck:
+        return deck_main(a)
     rho0, L = 1000.0, 1.0e-3
     dx = L / a.N
     h = dx
@@ -419,6 +502,33 @@ def main(argv=None):
                                   8.0 * ref, disorder=a.disorder, delta=a.ddiff)
         print(f'measured edge ({a.steps} steps): {edge:.4g} s = {edge / ref:.3f} x the rule of '
               f'thumb ({how})')
+    return 0
+
+
+def deck_main(a):
+    """--deck: the spectrum of the deck's fluid at the start of its run, from the code's
+    operator, and the derived limit against the step the deck takes."""
+    with tempfile.TemporaryDirectory() as tmp:
+        lmp = deck_scene(os.path.abspath(a.deck), dict(a.var), tmp)
+        dt = lmp.extract_global('dt')
+        p = {}
+        J = lammps_jacobian(lmp, p, types=[int(t) for t in a.types.split(',')])
+        lmp.close()
+    ev = np.linalg.eigvals(J)
+    d = derived_dt(ev)
+    print(f'deck {a.deck} {" ".join(f"{k}={v}" for k, v in a.var)}: {p["n"]} particles of types '
+          f'{a.types}, max |Re| {np.max(np.abs(ev.real)):.6g} 1/s, max |Im| '
+          f'{np.max(np.abs(ev.imag)):.6g} 1/s; derived limit (all on the predictor-corrector) '
+          f'{d:.6g} s; the deck steps {dt:.6g} s = {dt / d:.3f} of it')
+    if a.verlet_types:
+        vt = [int(t) for t in a.verlet_types.split(',')]
+        pc = ~np.isin(p['dof_type'], vt)
+        # the densities of types on fix nve are not integrated (virtual particles: extrapolated)
+        keep = pc | (np.arange(J.shape[0]) >= p['n'])
+        Jk = J[np.ix_(keep, keep)]
+        dm = mixed_dt(Jk, pc[keep], 0.5 * d, 4.0 * d)
+        print(f'  with types {a.verlet_types} on velocity Verlet: derived limit {dm:.6g} s; the '
+              f'deck steps {dt / dm:.3f} of it')
     return 0
 
 
