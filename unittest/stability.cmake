@@ -29,9 +29,11 @@ set_tests_properties(stability.map_quick stability.long_quick PROPERTIES
 # LAMMPS's Python module: the predictor-corrector's stability region, the lattice symbols'
 # continuum limits, the code's own operator (its Jacobian assembled from pair sph/quintic/viscous)
 # against the symbols at the lattice's wave vectors, and the derived limits against measured
-# edges (viscous: within 10% below; sound: the 4000-step edge where the growth rates put it)
+# edges (viscous: within 10% below; sound: the 4000-step edge where the growth rates put it;
+# examples/pure_shear at N = 8 with plates on velocity Verlet: within 10% below, about 30 s)
 add_test(NAME stability.derived_limits
   COMMAND ${SPHDEM_PYTHON} "${_stab_src}/test_derived_limits.py")
+# (PROCESSORS 2: the bisection's 5 s per run must not be shared with another test's runs)
 set_tests_properties(stability.derived_limits PROPERTIES
-  LABELS "robustness;stability" TIMEOUT 300
-  ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+  LABELS "robustness;stability" TIMEOUT 300 PROCESSORS 2 RESOURCE_LOCK sphdem_stability
+  ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SPHDEM_LMP=${CMAKE_BINARY_DIR}/lmp")

@@ -438,6 +438,36 @@ run 0
     return lo, f'between {lo:.4g} and {hi:.4g}'
 
 
+def deck_edge(lmp_exe, deck, variables, lo, hi, workdir, rounds=8, timeout=60.0):
+    """Bisection over -var dtfac of full runs of a deck (build/lmp, one rank): a run is
+    unstable when LAMMPS stops with an error (lost atoms, too many neighbour bins, a guard) or
+    runs past timeout seconds (in a shrink-wrapped box an unstable run can grow the box and its
+    neighbour bins without stopping). Returns (dtfac stable, dtfac unstable)."""
+    import subprocess
+
+    def unstable(f):
+        cmd = [lmp_exe, '-in', deck, '-log', 'none', '-screen', 'none', '-var', 'dtfac', str(f)]
+        for k, val in variables.items():
+            cmd += ['-var', k, str(val)]
+        try:
+            return subprocess.run(cmd, cwd=workdir, capture_output=True,
+                                  timeout=timeout).returncode != 0
+        except subprocess.TimeoutExpired:
+            return True
+
+    if unstable(lo):
+        return 0.0, lo
+    if not unstable(hi):
+        return hi, math.inf
+    for _ in range(rounds):
+        mid = 0.5 * (lo + hi)
+        if unstable(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--lattice', default='sq', choices=['sq', 'hex'])

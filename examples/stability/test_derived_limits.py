@@ -122,6 +122,33 @@ def main(argv=None):
               f'CFL rule of thumb ({how})')
         checks.append(('sound + diffusion: (edge - derived) / edge, in [0, 0.1]',
                        abs((edge - dd) / edge - 0.05), 0.05))
+        # 7. a deck's own configuration: examples/pure_shear at N = 8, fluid on the
+        # predictor-corrector and plates on velocity Verlet; the derived limit within 10% below
+        # the edge of full runs bisected over -var dtfac
+        import tempfile
+        deck = os.path.join(HERE, '..', 'pure_shear', 'in.pure_shear')
+        lmp_exe = os.path.join(HERE, '..', '..', 'build', 'lmp')
+        if os.environ.get('SPHDEM_LMP'):
+            lmp_exe = os.environ['SPHDEM_LMP']
+        with tempfile.TemporaryDirectory() as tmp:
+            frozen = os.path.join(tmp, 'in.pure_shear')
+            with open(deck) as src, open(frozen, 'w') as dst:
+                dst.write(src.read())
+            sc = dl.deck_scene(frozen, {'N': 8}, tmp)
+            step = sc.extract_global('dt')
+            p = {}
+            J = dl.lammps_jacobian(sc, p, types=[1, 2, 3, 4, 5])
+            sc.close()
+            pc = ~np.isin(p['dof_type'], [2, 3, 4, 5])
+            keep = pc | (np.arange(J.shape[0]) >= p['n'])
+            d0 = dl.derived_dt(np.linalg.eigvals(J))
+            dm = dl.mixed_dt(J[np.ix_(keep, keep)], pc[keep], 0.5 * d0, 4.0 * d0)
+            ok, bad = dl.deck_edge(lmp_exe, frozen, {'N': 8}, 1.5, 3.0, tmp, timeout=5.0)
+        fd = dm / step
+        print(f'pure shear N = 8: derived {fd:.3f} x the deck step, edge between {ok:.3f} and '
+              f'{bad:.3f}')
+        checks.append(('pure shear: (edge - derived) / edge, in [0, 0.1] (edge: the stable end)',
+                       abs((ok - fd) / ok - 0.05), 0.05))
     return report(checks, fmt='.3g')
 
 
