@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Time-step limits derived from the discrete operators (issue 21, item 1), against the measured
-stability edge (item 2), for the SPH fluid of pair sph/quintic/viscous on a periodic lattice.
+"""Time-step limits derived from the discrete operators (issue 21, items 1 and 2), against the
+measured stability edge, for the SPH fluid of pair sph/quintic/viscous: on a periodic lattice,
+or on a deck's own configuration.
 
     derived_limits.py [--lattice sq|hex] [--N 12] [--c0 10] [--mu 1e-3] [--visc morris|full]
-                      [--steps 4000] [--no-lammps] [--no-measure] [--csv OUT]
+                      [--disorder D] [--ddiff DELTA] [--steps 4000] [--no-lammps] [--no-measure]
+    derived_limits.py --deck FILE [--var NAME VALUE ...] [--types 1] [--verlet-types 2,3]
 
 Three parts, each independent of the others:
 
@@ -24,21 +26,25 @@ Three parts, each independent of the others:
      continuity:  d rho/dt = i rho0 g.v        pressure:  dv/dt = i (c0^2 / rho0) g rho
      Morris:      dv/dt = -nu Lm(k) v,  Lm(k) = 2 sum_j V |F(r_j)| (1 - cos k.r_j)
      full tensor (stabiliser beta, trace factor tf): dv/dt = -nu [|g|^2 + (1 - tf) g g^T] v
-                  - beta nu [Lm(k) - (residual correction, computed by the sums)] v
-   symbol() builds the 3x3 matrix J(k) of (rho, vx, vy) by these sums (the full form's
-   stabiliser term too); its eigenvalues over the Brillouin zone are the spectrum.
+                  plus the stabiliser's Morris-type term on the residual of the gradient
+     density diffusion (delta): d rho/dt gains -delta h c0 Lm(k) rho
+   symbol() builds the 3x3 matrix J(k) of (rho, vx, vy) by these sums; its eigenvalues over the
+   Brillouin zone are the spectrum.
 
-3. The same operator from the code (--lammps, the default): LAMMPS in-process builds the
-   lattice with pair sph/quintic/viscous and the Jacobian J = d(rates)/d(state) column by column
-   (each density and velocity component perturbed in turn, one 'run 0' each, the rates read from
-   drho and f/m). Its eigenvalues must be the symbol's (the test of both), and on a disordered
+3. The same operator from the code (unless --no-lammps): LAMMPS in-process builds the lattice
+   with pair sph/quintic/viscous and the Jacobian J = d(rates)/d(state) column by column (each
+   density and velocity component perturbed in turn, one 'run 0' each, the rates read from drho
+   and f/m). Its eigenvalues must be the symbol's (the test of both), and on a disordered
    configuration, where no lattice formula holds, they are what the limit is derived from.
+   --deck does the same for a deck's configuration at the start of its run, over the given
+   types, with the types on fix nve analysed as velocity Verlet (mixed_amplification).
 
-The derived limit is dt* = min over eigenvalues of pc_edge(lambda). --measure finds the real
-edge: fix sph/predcorr runs of --steps steps from the lattice with a random velocity of 1e-6 c0,
-bisected over dt (unstable: the kinetic energy grows 10-fold or a value turns non-finite).
-Printed beside the rule-of-thumb limits of fix sph/predcorr (CFL 0.25 h/c0, viscous
-0.125 h^2/nu).
+The derived limit is dt* = the largest step with every eigenvalue inside the region (derived_dt).
+Unless --no-measure, the real edge is found: fix sph/predcorr runs of --steps steps from the
+lattice with a random velocity of 1e-6 c0, bisected over dt (unstable: the kinetic energy grows
+10-fold, a value turns non-finite or LAMMPS stops), with the edge that the growth rates predict
+for a run of that length (run_edge). All printed beside the rule-of-thumb limits of fix
+sph/predcorr (CFL 0.25 h/c0, viscous 0.125 h^2/nu).
 """
 import argparse
 import math
