@@ -30,7 +30,8 @@ set_tests_properties(stability.map_quick stability.long_quick PROPERTIES
 # continuum limits, the code's own operator (its Jacobian assembled from pair sph/quintic/viscous)
 # against the symbols at the lattice's wave vectors, and the derived limits against measured
 # edges (viscous: within 10% below; sound: the 4000-step edge where the growth rates put it;
-# examples/pure_shear at N = 8 with plates on velocity Verlet: within 10% below, about 30 s)
+# examples/pure_shear at N = 8 with plates on velocity Verlet: within 10% below; the damped
+# polydisperse DEM lattice: inside the measured bracket; about 55 s)
 add_test(NAME stability.derived_limits
   COMMAND ${SPHDEM_PYTHON} "${_stab_src}/test_derived_limits.py")
 # (PROCESSORS 2: the bisection's 5 s per run must not be shared with another test's runs)

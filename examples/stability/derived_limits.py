@@ -384,6 +384,85 @@ def mixed_dt(J, pc, lo, hi, rounds=30):
     return lo
 
 
+def lammps_stiffness(lmp, eps_x=1e-9, eps_v=1e-9):
+    """The DEM linearisation at the current state, one rank, 2D: K = -df/dx and C = -df/dv over
+    every atom (state order x0, y0, x1, y1, ... in id order), by finite differences of the
+    forces of 'run 0' (eps_x relative to the box size), and the masses."""
+    nlocal = lmp.extract_global('nlocal')
+    ids = np.array(lmp.numpy.extract_atom('id')[:nlocal])
+    order = np.argsort(ids)
+    x = lmp.numpy.extract_atom('x')
+    v = lmp.numpy.extract_atom('v')
+    rmass = lmp.numpy.extract_atom('rmass')
+    m = np.array(rmass[:nlocal])[order]
+    boxlo, boxhi = lmp.extract_box()[:2]
+    dx = eps_x * max(boxhi[0] - boxlo[0], boxhi[1] - boxlo[1])
+
+    def forces():
+        lmp.command('run 0')
+        f = np.array(lmp.numpy.extract_atom('f')[:nlocal, :2], dtype=float)
+        return f[order].ravel()
+
+    base = forces()
+    n2 = 2 * nlocal
+    K = np.zeros((n2, n2))
+    C = np.zeros((n2, n2))
+    for col in range(n2):
+        a, c = order[col // 2], col % 2
+        x0 = x[a, c]
+        x[a, c] = x0 + dx
+        K[:, col] = -(forces() - base) / dx
+        x[a, c] = x0
+        v0 = v[a, c]
+        v[a, c] = v0 + eps_v
+        C[:, col] = -(forces() - base) / eps_v
+        v[a, c] = v0
+    return K, C, np.repeat(m, 2)
+
+
+def verlet_amplification(K, C, m, dt):
+    """One step of LAMMPS's velocity Verlet (fix nve) on M x'' = -K x - C v, on (x, v, a): the
+    half kick v_h = v + dt a/2, the drift x' = x + dt v_h, the force at (x', v_h) (LAMMPS
+    evaluates it with the half-step velocities), the second half kick v' = v_h + dt a'/2."""
+    n = K.shape[0]
+    I, Z = np.eye(n), np.zeros((n, n))
+    A, B = -K / m[:, None], -C / m[:, None]
+    Vh = np.block([[Z, I, 0.5 * dt * I]])                      # v_h from (x, v, a)
+    Xn = np.block([[I, Z, Z]]) + dt * Vh                        # x'
+    An = A @ Xn + B @ Vh                                        # a'
+    Vn = Vh + 0.5 * dt * An                                     # v'
+    return np.vstack([Xn, Vn, An])
+
+
+def verlet_dt(K, C, m, lo, hi, rounds=40):
+    """The largest dt in [lo, hi] at which verlet_amplification has spectral radius at most 1
+    (bisection)."""
+    # neutral modes (undamped springs, the free lattice's rigid and floppy motions) sit at
+    # |m| = 1 to the finite differences' noise, or grow at the rate of a negative stiffness
+    # 1e-9 of the largest (|omega^2| ~ 4/s^2 against 1.5e9 in a polydisperse lattice), which no
+    # run of the fast modes' time scale sees; past the edge |m| grows at once. The tolerance is
+    # 1e-5 plus 1e-3 omega_max dt.
+    wmax = math.sqrt(max(np.max(np.linalg.eigvals(K / m[:, None]).real), 0.0))
+
+    def bad(dt):
+        rad = np.max(np.abs(np.linalg.eigvals(verlet_amplification(K, C, m, dt))))
+        return rad > 1.0 + 1e-5 + 1e-3 * wmax * dt
+
+    if bad(lo):
+        return lo
+    if not bad(hi):
+        return hi
+    for _ in range(rounds):
+        mid = math.sqrt(lo * hi)
+        if bad(mid):
+            hi = mid
+        else:
+            lo = mid
+        if hi / lo < 1.0 + 1e-5:
+            break
+    return lo
+
+
 def deck_scene(deck, variables, workdir):
     """A deck, in-process, up to its first 'run' of a number of steps other than 0 (a line
     starting with 'run'), then 'run 0': the configuration the deck would start its run from.
@@ -444,15 +523,15 @@ run 0
     return lo, f'between {lo:.4g} and {hi:.4g}'
 
 
-def deck_edge(lmp_exe, deck, variables, lo, hi, workdir, rounds=8, timeout=60.0):
-    """Bisection over -var dtfac of full runs of a deck (build/lmp, one rank): a run is
+def deck_edge(lmp_exe, deck, variables, lo, hi, workdir, rounds=8, timeout=60.0, var='dtfac'):
+    """Bisection over -var dtfac (or var) of full runs of a deck (build/lmp, one rank): a run is
     unstable when LAMMPS stops with an error (lost atoms, too many neighbour bins, a guard) or
     runs past timeout seconds (in a shrink-wrapped box an unstable run can grow the box and its
     neighbour bins without stopping). Returns (dtfac stable, dtfac unstable)."""
     import subprocess
 
     def unstable(f):
-        cmd = [lmp_exe, '-in', deck, '-log', 'none', '-screen', 'none', '-var', 'dtfac', str(f)]
+        cmd = [lmp_exe, '-in', deck, '-log', 'none', '-screen', 'none', '-var', var, str(f)]
         for k, val in variables.items():
             cmd += ['-var', k, str(val)]
         try:
@@ -492,6 +571,9 @@ def main(argv=None):
                     'Verlet) instead of fix sph/predcorr, e.g. the plates 2,3,4,5')
     ap.add_argument('--var', nargs=2, action='append', default=[], metavar=('NAME', 'VALUE'),
                     help='with --deck: a deck variable')
+    ap.add_argument('--dem', action='store_true',
+                    help='with --deck: a DEM deck on fix nve: the limit of its springs and '
+                    'dashpots (positions and velocities of every atom)')
     ap.add_argument('--steps', type=int, default=4000)
     ap.add_argument('--no-lammps', action='store_true')
     ap.add_argument('--no-measure', action='store_true')
@@ -544,6 +626,23 @@ def main(argv=None):
 def deck_main(a):
     """--deck: the spectrum of the deck's fluid at the start of its run, from the code's
     operator, and the derived limit against the step the deck takes."""
+    if a.dem:
+        with tempfile.TemporaryDirectory() as tmp:
+            lmp = deck_scene(os.path.abspath(a.deck), dict(a.var), tmp)
+            dt = lmp.extract_global('dt')
+            # linearise about rest: with the deck's velocities the dashpots' dependence on the
+            # pair directions would add a position term of the moving state
+            lmp.command('velocity all set 0.0 0.0 0.0')
+            K, C, m = lammps_stiffness(lmp)
+            lmp.close()
+        w2 = np.linalg.eigvals(K / m[:, None]).real
+        wmax = math.sqrt(max(w2.max(), 0.0))
+        d = verlet_dt(K, C, m, 0.01 * 2.0 / wmax, 2.0 * 2.0 / wmax)
+        print(f'deck {a.deck} {" ".join(f"{k}={v}" for k, v in a.var)}: {len(m) // 2} disks, '
+              f'omega_max {wmax:.6g} 1/s (undamped Verlet edge 2/omega_max = {2.0 / wmax:.6g} s); '
+              f'derived limit with the dashpots {d:.6g} s; the deck steps {dt:.6g} s = '
+              f'{dt / d:.3f} of it')
+        return 0
     with tempfile.TemporaryDirectory() as tmp:
         lmp = deck_scene(os.path.abspath(a.deck), dict(a.var), tmp)
         dt = lmp.extract_global('dt')

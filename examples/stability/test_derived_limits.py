@@ -149,6 +149,28 @@ def main(argv=None):
               f'{bad:.3f}')
         checks.append(('pure shear: (edge - derived) / edge, in [0, 0.1] (edge: the stable end)',
                        abs((ok - fd) / ok - 0.05), 0.05))
+        # 8. DEM springs and dashpots on velocity Verlet: examples/stability's in.dem_lattice,
+        # polydisperse (rmin 0.6), bonds damped at zeta 0.3; the derived limit from K = -df/dx and
+        # C = -df/dv about rest, against the edge of full runs bisected over -var fdt
+        deck = os.path.join(HERE, 'in.dem_lattice')
+        with tempfile.TemporaryDirectory() as tmp:
+            frozen = os.path.join(tmp, 'in.dem_lattice')
+            with open(deck) as src, open(frozen, 'w') as dst:
+                dst.write(src.read())
+            var = {'zeta': 0.3, 'rmin': 0.6}
+            sc = dl.deck_scene(frozen, var, tmp)
+            step = sc.extract_global('dt')
+            sc.command('velocity all set 0.0 0.0 0.0')
+            K, C, m = dl.lammps_stiffness(sc)
+            sc.close()
+            wmax = math.sqrt(np.max(np.linalg.eigvals(K / m[:, None]).real))
+            fd = dl.verlet_dt(K, C, m, 0.02 / wmax, 4.0 / wmax) / step
+            ok, bad = dl.deck_edge(lmp_exe, frozen, var, 1.0, 8.0, tmp, rounds=9, timeout=30.0,
+                                   var='fdt')
+        print(f'DEM lattice (zeta 0.3, rmin 0.6): derived {fd:.4f} x the rule of thumb, edge '
+              f'between {ok:.4f} and {bad:.4f}')
+        checks.append(('DEM: derived limit outside the measured edge bracket (0)',
+                       max(0.0, ok - fd, fd - bad), 0.0))
     return report(checks, fmt='.3g')
 
 
