@@ -6,6 +6,7 @@ or on a deck's own configuration.
     derived_limits.py [--lattice sq|hex] [--N 12] [--c0 10] [--mu 1e-3] [--visc morris|full]
                       [--disorder D] [--ddiff DELTA] [--steps 4000] [--no-lammps] [--no-measure]
     derived_limits.py --deck FILE [--var NAME VALUE ...] [--types 1] [--verlet-types 2,3]
+    derived_limits.py --deck FILE --dem [--var NAME VALUE ...]        (a DEM deck on fix nve)
 
 Three parts, each independent of the others:
 
@@ -37,7 +38,9 @@ Three parts, each independent of the others:
    and f/m). Its eigenvalues must be the symbol's (the test of both), and on a disordered
    configuration, where no lattice formula holds, they are what the limit is derived from.
    --deck does the same for a deck's configuration at the start of its run, over the given
-   types, with the types on fix nve analysed as velocity Verlet (mixed_amplification).
+   types, with the types on fix nve analysed as velocity Verlet (mixed_amplification); --dem
+   takes K = -df/dx and C = -df/dv of every disk about rest and LAMMPS's velocity Verlet on
+   M x'' = -K x - C v (verlet_amplification).
 
 The derived limit is dt* = the largest step with every eigenvalue inside the region (derived_dt).
 Unless --no-measure, the real edge is found: fix sph/predcorr runs of --steps steps from the
