@@ -69,8 +69,9 @@ def pc_matrix(z):
 
 
 def pc_radius(z):
-    """Spectral radius of pc_matrix(z): the largest root of m^2 - (1 + 3z/2) m + z/2."""
-    return float(max(abs(np.roots([1.0, -(1.0 + 1.5 * z), 0.5 * z]))))
+    """Spectral radius of pc_matrix(z), from its eigenvalues (pc_radius_vec is the same from the
+    roots of its characteristic polynomial m^2 - (1 + 3z/2) m + z/2)."""
+    return float(np.max(np.abs(np.linalg.eigvals(pc_matrix(z)))))
 
 
 def pc_edge(lam, tol=1e-10):
@@ -182,13 +183,18 @@ def brillouin(kind, dx, M=48):
     return [a * b1 + b * b2 for a in u for b in u]
 
 
-def symbol_spectrum(kind, dx, h, rho0, c0, nu, visc, beta=1.0, tf=1.0, M=48, delta=0.0):
+def spectrum_at(kind, dx, h, ks, rho0, c0, nu, visc, beta=1.0, tf=1.0, delta=0.0):
+    """The eigenvalues of symbol() at every wave vector of ks, on the lattice of spacing dx."""
     offs = offsets(kind, dx, h)
     V = dx * dx if kind == 'sq' else dx * dx * math.sqrt(3.0) / 2.0
     F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
-    ev = [np.linalg.eigvals(symbol(k, offs, V, h, rho0, c0, nu, visc, beta, tf, F, delta))
-          for k in brillouin(kind, dx, M)]
-    return np.concatenate(ev)
+    return np.concatenate([np.linalg.eigvals(symbol(k, offs, V, h, rho0, c0, nu, visc, beta, tf,
+                                                    F, delta)) for k in ks])
+
+
+def symbol_spectrum(kind, dx, h, rho0, c0, nu, visc, beta=1.0, tf=1.0, M=48, delta=0.0):
+    """The spectrum over an M x M grid of the Brillouin zone."""
+    return spectrum_at(kind, dx, h, brillouin(kind, dx, M), rho0, c0, nu, visc, beta, tf, delta)
 
 
 def pc_radius_vec(z):
@@ -198,6 +204,20 @@ def pc_radius_vec(z):
     T = 1.0 + 1.5 * z
     d = np.sqrt(T * T - 2.0 * z)
     return np.maximum(np.abs(0.5 * (T + d)), np.abs(0.5 * (T - d)))
+
+
+def bisect(bad, lo, hi, rounds, geometric=False, rel=0.0):
+    """Shrink [lo, hi], lo stable and hi not (bad(hi)), by at most ``rounds`` bisections at the
+    arithmetic (or geometric) midpoint, stopping once hi - lo <= rel hi; returns (lo, hi)."""
+    for _ in range(rounds):
+        if rel and hi - lo <= rel * hi:
+            break
+        mid = math.sqrt(lo * hi) if geometric else 0.5 * (lo + hi)
+        if bad(mid):
+            hi = mid
+        else:
+            lo = mid
+    return lo, hi
 
 
 def derived_dt(eigs, tol=1e-10):
@@ -219,14 +239,7 @@ def derived_dt(eigs, tol=1e-10):
     prev = 0.0
     for dt in grid:
         if bad(dt):
-            lo, hi = prev, dt
-            while hi - lo > tol * hi:
-                mid = 0.5 * (lo + hi)
-                if bad(mid):
-                    hi = mid
-                else:
-                    lo = mid
-            return lo
+            return bisect(bad, prev, dt, 200, rel=tol)[0]
         prev = dt
     return grid[-1]
 
@@ -246,13 +259,7 @@ def run_edge(eigs, nsteps, growth, lo, hi):
         return hi
     if rate(lo) > target:
         return lo
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        if rate(mid) > target:
-            hi = mid
-        else:
-            lo = mid
-    return lo
+    return bisect(lambda dt: rate(dt) > target, lo, hi, 60)[0]
 
 
 def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0, delta=0.0):
@@ -260,13 +267,9 @@ def box_spectrum(kind, N, dx, h, rho0, c0, nu, visc, beta=1.0, tf=2.0 / 3.0, del
     modes a run in that box has)."""
     if kind != 'sq':
         raise ValueError('box_spectrum: square lattices only')
-    offs = offsets(kind, dx, h)
-    F = np.array([kernel_F(math.hypot(*r), h) for r in offs])
     L = N * dx
-    ev = [np.linalg.eigvals(symbol(2 * math.pi * np.array([n1, n2]) / L, offs, dx * dx, h, rho0,
-                                   c0, nu, visc, beta, tf, F, delta))
-          for n1 in range(N) for n2 in range(N)]
-    return np.concatenate(ev)
+    ks = [2 * math.pi * np.array([n1, n2]) / L for n1 in range(N) for n2 in range(N)]
+    return spectrum_at(kind, dx, h, ks, rho0, c0, nu, visc, beta, tf, delta)
 
 
 # --- 3. the code's operator, and the measured edge ------------------------------------------
@@ -376,15 +379,7 @@ def mixed_dt(J, pc, lo, hi, rounds=30):
         return lo
     if not bad(hi):
         return hi
-    for _ in range(rounds):
-        mid = math.sqrt(lo * hi)
-        if bad(mid):
-            hi = mid
-        else:
-            lo = mid
-        if hi / lo < 1.0 + 1e-4:
-            break
-    return lo
+    return bisect(bad, lo, hi, rounds, geometric=True, rel=1e-4)[0]
 
 
 def lammps_stiffness(lmp, eps_x=1e-9, eps_v=1e-9):
@@ -455,15 +450,7 @@ def verlet_dt(K, C, m, lo, hi, rounds=40):
         return lo
     if not bad(hi):
         return hi
-    for _ in range(rounds):
-        mid = math.sqrt(lo * hi)
-        if bad(mid):
-            hi = mid
-        else:
-            lo = mid
-        if hi / lo < 1.0 + 1e-5:
-            break
-    return lo
+    return bisect(bad, lo, hi, rounds, geometric=True, rel=1e-5)[0]
 
 
 def deck_scene(deck, variables, workdir):
@@ -517,12 +504,7 @@ run 0
         return lo, 'unstable at the lower bound'
     if not unstable(hi):
         return hi, 'stable at the upper bound'
-    for _ in range(rounds):
-        mid = math.sqrt(lo * hi)
-        if unstable(mid):
-            hi = mid
-        else:
-            lo = mid
+    lo, hi = bisect(unstable, lo, hi, rounds, geometric=True)
     return lo, f'between {lo:.4g} and {hi:.4g}'
 
 
@@ -547,13 +529,7 @@ def deck_edge(lmp_exe, deck, variables, lo, hi, workdir, rounds=8, timeout=60.0,
         return 0.0, lo
     if not unstable(hi):
         return hi, math.inf
-    for _ in range(rounds):
-        mid = 0.5 * (lo + hi)
-        if unstable(mid):
-            hi = mid
-        else:
-            lo = mid
-    return lo, hi
+    return bisect(unstable, lo, hi, rounds)
 
 
 def main(argv=None):

@@ -18,21 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'python'))
 import derived_limits as dl  # noqa: E402
-from sphdem import report  # noqa: E402
-
-
-def discrete_spectrum(kind, N, dx, h, rho0, c0, nu, visc):
-    """The symbol's eigenvalues at the N x N wave vectors of the periodic square lattice."""
-    offs = dl.offsets(kind, dx, h)
-    F = np.array([dl.kernel_F(math.hypot(*r), h) for r in offs])
-    L = N * dx
-    ev = []
-    for n1 in range(N):
-        for n2 in range(N):
-            k = 2 * math.pi * np.array([n1, n2]) / L
-            ev.append(np.linalg.eigvals(dl.symbol(k, offs, dx * dx, h, rho0, c0, nu, visc,
-                                                  1.0, 2.0 / 3.0, F)))
-    return np.concatenate(ev)
+from sphdem import frozen_copy, report  # noqa: E402
 
 
 def match(a, b):
@@ -58,7 +44,7 @@ def main(argv=None):
     m = max(np.roots([1.0, -(1.0 + 1.5 * z), 0.5 * z]), key=abs)
     checks.append(('PC: principal root against e^z, over |z|^3 (second order: 1/4 + 1/6)',
                    abs(abs(m - np.exp(z)) / abs(z) ** 3 - 5.0 / 12.0), 0.01))
-    checks.append(('PC: vectorised radius against np.roots',
+    checks.append(('PC: radius from the roots against the matrix eigenvalues',
                    max(abs(dl.pc_radius_vec(zz) - dl.pc_radius(zz))
                        for zz in (-0.7, -1.3 + 0.2j, 0.4j, -0.01 + 0.9j)), 1e-12))
     checks.append(('Verlet: omega dt edge 2 (undamped), 2 (sqrt(2) - 1) at zeta 1',
@@ -85,7 +71,7 @@ def main(argv=None):
             lmp, p = dl.lammps_scene('sq', N, c0, mu, visc)
             ev = np.linalg.eigvals(dl.lammps_jacobian(lmp, p))
             lmp.close()
-            sym = discrete_spectrum('sq', N, p['dx'], p['h'], rho0, c0, mu / rho0, visc)
+            sym = dl.box_spectrum('sq', N, p['dx'], p['h'], rho0, c0, mu / rho0, visc)
             checks.append((f'code operator = symbol, {visc}, mu {mu:g} (mismatch / max|lambda|)',
                            max(match(ev, sym), match(sym, ev)), 1e-4))
         # 4. the derived viscous limit against the measured edge (N = 12, 4000 steps): below it,
@@ -131,9 +117,7 @@ def main(argv=None):
         if os.environ.get('SPHDEM_LMP'):
             lmp_exe = os.environ['SPHDEM_LMP']
         with tempfile.TemporaryDirectory() as tmp:
-            frozen = os.path.join(tmp, 'in.pure_shear')
-            with open(deck) as src, open(frozen, 'w') as dst:
-                dst.write(src.read())
+            frozen = frozen_copy(deck, tmp)
             sc = dl.deck_scene(frozen, {'N': 8}, tmp)
             step = sc.extract_global('dt')
             p = {}
@@ -154,9 +138,7 @@ def main(argv=None):
         # C = -df/dv about rest, against the edge of full runs bisected over -var fdt
         deck = os.path.join(HERE, 'in.dem_lattice')
         with tempfile.TemporaryDirectory() as tmp:
-            frozen = os.path.join(tmp, 'in.dem_lattice')
-            with open(deck) as src, open(frozen, 'w') as dst:
-                dst.write(src.read())
+            frozen = frozen_copy(deck, tmp)
             var = {'zeta': 0.3, 'rmin': 0.6}
             sc = dl.deck_scene(frozen, var, tmp)
             step = sc.extract_global('dt')
