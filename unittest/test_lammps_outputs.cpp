@@ -162,7 +162,8 @@ TEST(Outputs, PerAtomMassAndCoupledPair)
 }
 
 // thermo_modify norm yes: mass and kinetic energy are extensive (divided by the atom count, as
-// compute ke), the density error, speed and time-step limits intensive
+// compute ke), the density error, speed and time-step limits (the derived one, 10, too)
+// intensive
 TEST(Outputs, ExtensiveFlags)
 {
   Lammps L;
@@ -170,13 +171,13 @@ TEST(Outputs, ExtensiveFlags)
   L.cmd("run 0 post no");
   auto *fix = L.lmp->modify->get_fix_by_id("flow");
   ASSERT_NE(fix, nullptr);
-  EXPECT_EQ(fix->size_vector, 9);
+  EXPECT_EQ(fix->size_vector, 10);
   EXPECT_EQ(fix->extvector, -1);
-  const std::vector<int> ext = {0, 0, 0, 0, 0, 1, 1, 0, 0};
-  for (int k = 0; k < 9; k++) EXPECT_EQ(fix->extlist[k], ext[k]) << "element " << k + 1;
+  const std::vector<int> ext = {0, 0, 0, 0, 0, 1, 1, 0, 0, 0};
+  for (int k = 0; k < 10; k++) EXPECT_EQ(fix->extlist[k], ext[k]) << "element " << k + 1;
   EXPECT_NE(error_of({"units si", "dimension 2", "atom_style sph", "region box block 0 1 0 1 -1 1",
                       "create_box 1 box", "pair_style sph/quintic/viscous",
                       "pair_coeff 1 1 1000 10 0 0.1", "mass 1 1", "fix f all sph/predcorr",
-                      "variable bad equal f_f[10]", "print $(v_bad)"}),
+                      "variable bad equal f_f[11]", "print $(v_bad)"}),
             "");
 }

@@ -204,8 +204,8 @@ TEST(SPHPair, DensityDiffusionIsALaplacianAtRest)
   const double k = 2.0 * M_PI / (n * dx);
   for (double d : {0.0, delta}) {
     Lammps L;
-    L.cmds(lattice_2d(n, "p p p", 1.0,
-                      fmt::format("sph/quintic/viscous density_diffusion {}", d), 1.0));
+    L.cmds(lattice_2d(n, "p p p", 1.0, fmt::format("sph/quintic/viscous density_diffusion {}", d),
+                      1.0));
     L.cmd(fmt::format("variable r atom {}*(1+{}*sin({}*x))", rho0, a, k));
     L.cmd("set group all sph/rho v_r");
     L.cmd("run 0 post no");
@@ -244,7 +244,9 @@ TEST(SPHPair, BadInputGivesClearErrors)
       {"keyword", {"pair_style sph/quintic/viscous viscosity fast"}, "viscosity form fast"},
       {"trace", {"pair_style sph/quintic/viscous trace 2"}, "trace must be in [0,1]"},
       {"unknown kw", {"pair_style sph/quintic/viscous foo"}, "Unknown pair_style"},
-      {"interface form", {"pair_style sph/quintic/viscous interface sharp"}, "interface form sharp"},
+      {"interface form",
+       {"pair_style sph/quintic/viscous interface sharp"},
+       "interface form sharp"},
       {"diffusion negative",
        {"pair_style sph/quintic/viscous density_diffusion -0.1"},
        "density_diffusion delta must be >= 0"},
@@ -335,6 +337,125 @@ TEST(SPHPredCorr, WarnsAboveTheTimestepLimit)
     } else {
       EXPECT_NE(err.find("exceeds the stability limit"), std::string::npos) << err;
     }
+  }
+}
+
+// The largest decay rate of the viscous operator on a periodic n x n square lattice (spacing
+// 1 mm, h = hfac dx, kinematic viscosity nu): the operator is circulant, so its eigenvalues are
+// its Fourier symbol at the box's wave vectors (doc/Howto_stability.rst sec. 6), summed here
+// over the lattice offsets, apart from the code's passes. With F = (1/r) dW/dr, V = dx^2 and
+// g(k) = sum_j V F r_j sin(k.r_j): Morris nu 2 sum_j V |F| (1 - cos k.r_j); full tensor with
+// trace factor tf and stabiliser beta the larger of nu |g|^2 - beta S and nu (2 - tf) |g|^2 -
+// beta S, S = sum_j 2 nu V F [(1 - cos k.r_j) + sin(k.r_j) (g.r_j)] (both of its eigenvalues).
+double lattice_viscous_rate(int n, double hfac, double nu, bool morris, double tf, double beta)
+{
+  const double dx = 1.0e-3, V = dx * dx;
+  const SPHDEM::QuinticKernel kern(hfac * dx, 2);
+  struct Off {
+    double x, y, F;
+  };
+  std::vector<Off> offs;
+  const int m = (int) std::ceil(3.0 * hfac) + 1;
+  for (int a = -m; a <= m; a++)
+    for (int b = -m; b <= m; b++) {
+      const double r = dx * std::sqrt(double(a * a + b * b));
+      if (r > 0.0 && r < 3.0 * hfac * dx) offs.push_back({a * dx, b * dx, kern.dW_over_r(r)});
+    }
+  double best = 0.0;
+  const double L = n * dx, twopi = 2.0 * std::acos(-1.0);
+  for (int p = 0; p < n; p++)
+    for (int q = 0; q < n; q++) {
+      const double kx = twopi * p / L, ky = twopi * q / L;
+      double lm = 0.0, gx = 0.0, gy = 0.0;
+      for (const auto &o : offs) {
+        const double kr = kx * o.x + ky * o.y;
+        lm += 2.0 * V * std::fabs(o.F) * (1.0 - std::cos(kr));
+        gx += V * o.F * o.x * std::sin(kr);
+        gy += V * o.F * o.y * std::sin(kr);
+      }
+      if (morris) {
+        best = std::max(best, nu * lm);
+        continue;
+      }
+      double S = 0.0;
+      for (const auto &o : offs) {
+        const double kr = kx * o.x + ky * o.y;
+        S += 2.0 * nu * V * o.F * ((1.0 - std::cos(kr)) + std::sin(kr) * (gx * o.x + gy * o.y));
+      }
+      const double g2 = gx * gx + gy * gy;
+      best = std::max(best, std::max(nu * g2 - beta * S, nu * (2.0 - tf) * g2 - beta * S));
+    }
+  return best;
+}
+
+// limits derived: the viscous limit from Lanczos on the code's own operator is 1/lambda_max of
+// the lattice spectrum (Morris and full tensor, two smoothing lengths), is printed and checked,
+// and leaves the state and the setup's forces and virial as they were
+TEST(SPHPredCorr, DerivedViscousLimitIsTheLatticeSpectrum)
+{
+  struct Case {
+    const char *visc;
+    double hfac;
+    bool morris;
+  };
+  const double mu = 10.0, nu = mu / 1000.0;
+  for (const Case &c : {Case{"morris", 1.0, true}, Case{"full", 1.0, false},
+                        Case{"morris", 1.5, true}, Case{"full", 1.3, false}}) {
+    const double lambda = lattice_viscous_rate(12, c.hfac, nu, c.morris, 2.0 / 3.0, 1.0);
+    Lammps L;
+    L.cmds(lattice_2d(12, "p p p", c.hfac, std::string("sph/quintic/viscous viscosity ") + c.visc,
+                      mu));
+    L.cmd("fix int all sph/predcorr limits derived lanczos 200");
+    L.cmd("timestep 1e-6");
+    L.cmd("run 0 post no");
+    const double rule = 0.125 * std::pow(c.hfac * 1e-3, 2) / nu;
+    EXPECT_NEAR(L.eval("f_int[2]"), rule, 1e-12 * rule);
+    EXPECT_NEAR(L.eval("f_int[10]") * lambda, 1.0, 1e-6) << c.visc << " h/dx " << c.hfac;
+    EXPECT_GT(L.eval("f_int[10]"), 1.5 * rule);    // the rule of thumb is about half of it
+  }
+  // the check uses the derived limit (below CFL 2.5e-5 s at mu = 20): above it is an error,
+  // between the rule of thumb and it is not
+  const double derived = 1.0 / lattice_viscous_rate(8, 1.0, 2.0 * nu, false, 2.0 / 3.0, 1.0);
+  for (double f : {0.98, 1.02}) {
+    auto cmds = lattice_2d(8, "p p p", 1.0, "sph/quintic/viscous", 2.0 * mu);
+    cmds.push_back("fix int all sph/predcorr limits derived check error");
+    cmds.push_back(fmt::format("timestep {}", f * derived));
+    cmds.push_back("run 0 post no");
+    const std::string err = error_of(cmds);
+    if (f < 1.0)
+      EXPECT_EQ(err, "");
+    else
+      EXPECT_NE(err.find("viscous " + fmt::format("{:.4g}", derived) + " derived"),
+                std::string::npos)
+          << err;
+  }
+  // nothing of the state changes: a moving, compressed fluid, newton off and on
+  for (const char *newton : {"off", "on"}) {
+    std::vector<std::vector<double>> out[2];
+    double press[2] = {0.0, 0.0};
+    for (int derive = 0; derive < 2; derive++) {
+      Lammps L;
+      auto cmds = lattice_2d(10, "p p p", 1.0, "sph/quintic/viscous", mu);
+      cmds.insert(cmds.begin() + 2, std::string("newton ") + newton);
+      L.cmds(cmds);
+      L.cmd("velocity all create 1.0e20 4928459 dist gaussian mom yes");
+      L.cmd("variable rnoise atom 1000.0*(1.0+1.0e-3*normal(0.0,1.0,1234))");
+      L.cmd("set group all sph/rho v_rnoise");
+      L.cmd(std::string("fix int all sph/predcorr check none limits ") +
+            (derive ? "derived" : "rule"));
+      L.cmd("compute p all pressure NULL virial");
+      L.cmd("thermo_style custom step c_p");
+      L.cmd("timestep 1e-6");
+      L.cmd("run 0 post no");
+      press[derive] = L.eval("c_p");
+      for (int i = 0; i < L.atom()->nlocal; i++)
+        out[derive].push_back({L.atom()->x[i][0], L.atom()->v[i][0], L.atom()->v[i][1],
+                               L.atom()->f[i][0], L.atom()->f[i][1], L.atom()->rho[i],
+                               L.atom()->drho[i]});
+      if (derive) EXPECT_GT(L.eval("f_int[10]"), 0.0);
+    }
+    EXPECT_EQ(out[0], out[1]) << "newton " << newton;
+    EXPECT_EQ(press[0], press[1]) << "newton " << newton;
   }
 }
 

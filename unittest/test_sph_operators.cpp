@@ -3,6 +3,7 @@
 
 #include "physics/sphdem_eos_tait.h"
 #include "physics/sphdem_kernel_quintic.h"
+#include "physics/sphdem_lanczos.h"
 #include "physics/sphdem_predcorr.h"
 #include "physics/sphdem_sph_stress.h"
 
@@ -226,4 +227,57 @@ TEST(TimestepLimits, Formulas)
   EXPECT_GE(TimestepLimits::viscous(1e-3, 0.0), TimestepLimits::NONE);
   EXPECT_NEAR(TimestepLimits::force(1.0, 16.0), 0.0625, 1e-15);
   EXPECT_NEAR(TimestepLimits::dem(4.0, 1.0), 0.4, 1e-15);
+}
+
+// The decay limit dt <= 1/lambda of the single-evaluation predictor-corrector on y' = -lambda y
+// (physics/sphdem_predcorr.h): the scheme's own steps, run long, stay bounded just below it and
+// grow just above it; and velocity Verlet's, 2/lambda
+TEST(TimestepLimits, DecayLimitIsTheSchemesEdge)
+{
+  const double lambda = 250.0;
+  EXPECT_DOUBLE_EQ(TimestepLimits::decay(lambda), 1.0 / lambda);
+  EXPECT_GE(TimestepLimits::decay(0.0), TimestepLimits::NONE);
+  auto amplitude = [&](double dt) {
+    double y = 1.0, yn = 0.0, rprev = -lambda * y;
+    for (int n = 0; n < 20000; n++) {
+      PredictorCorrector::predict(y, yn, rprev, dt);
+      const double r = -lambda * y;    // rate at the predicted state
+      PredictorCorrector::correct(y, yn, r, dt);
+      rprev = r;
+    }
+    return std::fabs(y);
+  };
+  EXPECT_LT(amplitude(0.995 * TimestepLimits::decay(lambda)), 1.0);
+  EXPECT_GT(amplitude(1.005 * TimestepLimits::decay(lambda)), 1.0);
+  // velocity Verlet as fix nve runs it, the force taken at the half-kick velocity: edge
+  // DECAY_VERLET / lambda
+  auto verlet = [&](double dt) {
+    double v = 1.0, a = -lambda * v;
+    for (int n = 0; n < 20000; n++) {
+      v += 0.5 * dt * a;
+      a = -lambda * v;
+      v += 0.5 * dt * a;
+    }
+    return std::fabs(v);
+  };
+  const double edge = TimestepLimits::DECAY_VERLET / lambda;
+  EXPECT_LT(verlet(0.995 * edge), 1.0);
+  EXPECT_GT(verlet(1.005 * edge), 1.0);
+}
+
+// the largest eigenvalue of a tridiagonal matrix: the 1D Dirichlet Laplacian tridiag(-1, 2, -1)
+// of size n has eigenvalues 2 - 2 cos(j pi / (n + 1)), j = 1 .. n
+TEST(LanczosTridiagonal, LargestEigenvalueOfTheLaplacian)
+{
+  for (int n : {1, 2, 7, 40}) {
+    LanczosTridiagonal T;
+    T.alpha.assign(n, 2.0);
+    T.beta.assign(n - 1, -1.0);
+    const double pi = std::acos(-1.0);
+    EXPECT_NEAR(T.largest(), 2.0 - 2.0 * std::cos(n * pi / (n + 1)), 1e-12) << n;
+    EXPECT_EQ(T.count_above(2.0 - 2.0 * std::cos((n - 0.5) * pi / (n + 1))), 1) << n;
+    EXPECT_EQ(T.count_above(0.0), n) << n;
+  }
+  LanczosTridiagonal empty;
+  EXPECT_EQ(empty.largest(), 0.0);
 }

@@ -84,6 +84,25 @@ def main(argv=None):
         print(f'viscous-limited: derived {dstar:.5g} s, measured edge {edge:.5g} s ({how})')
         checks.append(('viscous: (edge - derived) / edge, in [0, 0.1]',
                        abs((edge - dstar) / edge - 0.05), 0.05))
+        # 4b. fix sph/predcorr limits derived on a configuration that is no lattice (disorder
+        # 0.25 dx, full tensor): 1/lambda_max of the code's velocity Jacobian, and within 10% below
+        # the measured edge
+        lmp, p = dl.lammps_scene('sq', N, c0, mu, 'full', disorder=0.25)
+        J = dl.lammps_jacobian(lmp, p)
+        n = p['n']
+        lam = np.max(-np.linalg.eigvals(J[n:, n:]).real)
+        lmp.command('fix f all sph/predcorr limits derived check none')
+        lmp.command('run 0')
+        fixdt = lmp.extract_fix('f', 0, 1, 9)
+        lmp.close()
+        edge, how = dl.measured_edge('sq', N, c0, mu, 'full', 4000, 0.5 * fixdt, 2.0 * fixdt,
+                                     disorder=0.25)
+        print(f'viscous-limited, disorder 0.25 dx, full: fix sph/predcorr limits derived {fixdt:.5g} s, '
+              f'1/lambda_max of the code\'s Jacobian {1.0 / lam:.5g} s, measured edge {edge:.5g} s ({how})')
+        checks.append(('disorder 0.25: fix derived x lambda_max(Jacobian) - 1', abs(fixdt * lam - 1.0),
+                       1e-3))
+        checks.append(('disorder 0.25: (edge - fix derived) / edge, in [0, 0.1]',
+                       abs((edge - fixdt) / edge - 0.05), 0.05))
         # 5. sound (c0 10, mu 1e-3: CFL-limited): no strict limit at the rule of thumb; the
         # strict one (box modes) lies below it, and a 4000-step run's edge lies where the
         # linear growth rates put it (amplitude growth sqrt(10) to sqrt(30 n), derived_limits.py)
@@ -122,17 +141,26 @@ def main(argv=None):
             step = sc.extract_global('dt')
             p = {}
             J = dl.lammps_jacobian(sc, p, types=[1, 2, 3, 4, 5])
-            sc.close()
             pc = ~np.isin(p['dof_type'], [2, 3, 4, 5])
             keep = pc | (np.arange(J.shape[0]) >= p['n'])
+            # the same limit from the code (fix sph/predcorr limits derived, the plates on
+            # velocity Verlet): Lanczos on the velocity operator, without the density DOFs
+            sc.command('fix flow fluid sph/predcorr limits derived verlet dem check none')
+            sc.command('run 0')
+            fixdt = sc.extract_fix('flow', 0, 1, 9)
             d0 = dl.derived_dt(np.linalg.eigvals(J))
             dm = dl.mixed_dt(J[np.ix_(keep, keep)], pc[keep], 0.5 * d0, 4.0 * d0)
+            sc.close()
             ok, bad = dl.deck_edge(lmp_exe, frozen, {'N': 8}, 1.5, 3.0, tmp, timeout=5.0)
-        fd = dm / step
-        print(f'pure shear N = 8: derived {fd:.3f} x the deck step, edge between {ok:.3f} and '
-              f'{bad:.3f}')
+        fd, ff = dm / step, fixdt / step
+        print(f'pure shear N = 8: derived {fd:.4f} (fix sph/predcorr limits derived: {ff:.4f}) x the '
+              f'deck step, edge between {ok:.3f} and {bad:.3f}')
         checks.append(('pure shear: (edge - derived) / edge, in [0, 0.1] (edge: the stable end)',
                        abs((ok - fd) / ok - 0.05), 0.05))
+        checks.append(('pure shear: (edge - fix derived) / edge, in [0, 0.1]',
+                       abs((ok - ff) / ok - 0.05), 0.05))
+        checks.append(('pure shear: fix derived / derived - 1 (mixed-integrator analysis)',
+                       abs(ff / fd - 1.0), 0.01))
         # 8. DEM springs and dashpots on velocity Verlet: examples/stability's in.dem_lattice,
         # polydisperse (rmin 0.6), bonds damped at zeta 0.3; the derived limit from K = -df/dx and
         # C = -df/dv about rest, against the edge of full runs bisected over -var fdt

@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -18,9 +19,11 @@
 #include "update.h"
 
 #include "pair_sph_quintic_viscous.h"
+#include "physics/sphdem_lanczos.h"
 #include "physics/sphdem_predcorr.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -29,12 +32,14 @@ using SPHDEM::PredictorCorrector;
 using SPHDEM::TimestepLimits;
 
 /* ----------------------------------------------------------------------
-   fix ID group sph/predcorr [move yes|no] [check warn|error|none]
+   fix ID group sph/predcorr [move yes|no] [check warn|error|none] [limits rule|derived]
+                             [lanczos N]
 ------------------------------------------------------------------------- */
 
 FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), prev_valid(0), state(nullptr),
-    sph(nullptr)
+    Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), limits_mode(LIMITS_RULE),
+    lanczos_steps(60), verlet_group(-1), prev_valid(0), state(nullptr), sph(nullptr),
+    derived_viscous(0.0), fscratch(nullptr), drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
 {
   if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
     error->all(FLERR,
@@ -59,6 +64,30 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, iarg + 1, "Fix sph/predcorr check must be warn, error or none, got {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "limits") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr limits", error);
+      if (strcmp(arg[iarg + 1], "rule") == 0)
+        limits_mode = LIMITS_RULE;
+      else if (strcmp(arg[iarg + 1], "derived") == 0)
+        limits_mode = LIMITS_DERIVED;
+      else
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr limits must be rule or derived, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "verlet") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr verlet", error);
+      verlet_group = group->find(arg[iarg + 1]);
+      if (verlet_group < 0)
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr verlet group {} does not exist",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "lanczos") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr lanczos", error);
+      lanczos_steps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (lanczos_steps < 2 || lanczos_steps > 1000)
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr lanczos must be from 2 to 1000, got {}",
+                   lanczos_steps);
+      iarg += 2;
     } else {
       error->all(FLERR, iarg, "Unknown fix sph/predcorr keyword {}", arg[iarg]);
     }
@@ -79,6 +108,9 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
   extlist[NLIMITS + 0] = 1;
   extlist[NLIMITS + 1] = 1;
   for (double &l : limits) l = 0.0;
+  // limits derived: velocities out to the ghosts, scratch forces back from them
+  comm_forward = 3;
+  comm_reverse = 3;
 
   FixSPHPredCorr::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -92,6 +124,8 @@ FixSPHPredCorr::~FixSPHPredCorr()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(state);
+  memory->destroy(fscratch);
+  memory->destroy(drhoscratch);
   delete[] extlist;
 }
 
@@ -276,24 +310,219 @@ void FixSPHPredCorr::check_timestep()
   limits[0] = global[0];
   limits[1] = global[1];
   limits[2] = global[2];
-  limits[3] = MIN(global[0], MIN(global[1], global[2]));
   limits[4] = dtv;
+  // limits derived: the viscous limit from the code's own operator replaces the rule of thumb
+  // in the check (the CFL and force limits stay: doc/Howto_stability.rst sec. 6)
+  derived_viscous = 0.0;
+  double lambda = 0.0;
+  if (limits_mode == LIMITS_DERIVED && move_flag && global[3] != 0.0) {
+    lambda = viscous_decay_rate();
+    derived_viscous = TimestepLimits::decay(lambda);
+  }
+  const double viscous = (limits_mode == LIMITS_DERIVED) ? derived_viscous : global[1];
+  limits[3] = MIN(global[0], MIN(viscous, global[2]));
   if (check_mode == CHECK_NONE || global[3] == 0.0) return;
 
   auto show = [](double l) {
     return l >= TimestepLimits::NONE ? std::string("none") : fmt::format("{:.4g}", l);
   };
-  if (comm->me == 0)
+  if (comm->me == 0) {
     utils::logmesg(lmp, "fix sph/predcorr: timestep {:.4g}, limits: CFL {}, viscous {}, force {}\n",
                    dtv, show(limits[0]), show(limits[1]), show(limits[2]));
+    if (limits_mode == LIMITS_DERIVED)
+      utils::logmesg(
+          lmp,
+          "fix sph/predcorr: derived viscous limit {} (1/lambda_max, lambda_max = {:.6g} "
+          "1/s from {} Lanczos steps on the viscous operator; {} the rule of thumb)\n",
+          show(derived_viscous), lambda, lanczos_steps,
+          (lambda > 0.0 && global[1] < TimestepLimits::NONE)
+              ? fmt::format("{:.4g} times", derived_viscous / global[1])
+              : std::string("no viscosity:"));
+  }
   if (dtv > limits[3]) {
     const std::string msg =
         fmt::format("Fix sph/predcorr: timestep {:.4g} exceeds the stability limit {:.4g} (CFL {}, "
-                    "viscous {}, force {})",
-                    dtv, limits[3], show(limits[0]), show(limits[1]), show(limits[2]));
+                    "viscous {}{}, force {})",
+                    dtv, limits[3], show(limits[0]), show(viscous),
+                    limits_mode == LIMITS_DERIVED ? " derived" : "", show(limits[2]));
     if (check_mode == CHECK_ERROR) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   }
+}
+
+/* ----------------------------------------------------------------------
+   limits derived: the largest decay rate lambda_max (1/s) of the viscous operator, the linear
+   map from the velocities of the group's SPH particles to their accelerations at the current
+   positions and densities (the velocities of every other atom held), as the code's own passes
+   compute it: every viscous form, stabiliser, boundary and coupling option included. Lanczos
+   (physics/sphdem_lanczos.h) on B = -A in the mass-weighted inner product <u, w> = sum m u.w,
+   in which the viscous operator is self-adjoint; a start vector from the atom IDs, so that any
+   number of ranks gives the same value to round-off. Costs lanczos_steps + 2 evaluations of
+   the pair style's passes, at setup. Positions, velocities, forces, densities and the pair
+   style's per-atom arrays are as they were afterwards.
+------------------------------------------------------------------------- */
+
+double FixSPHPredCorr::viscous_decay_rate()
+{
+  if (sph->viscosity_mode() == PairSPHQuinticViscous::VISC_NONE) return 0.0;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int dim = domain->dimension;
+
+  if (nall > nscratch) {
+    nscratch = atom->nmax;
+    memory->destroy(fscratch);
+    memory->destroy(drhoscratch);
+    memory->create(fscratch, nscratch, 3, "sph/predcorr:fscratch");
+    memory->create(drhoscratch, nscratch, "sph/predcorr:drhoscratch");
+  }
+  dof_atoms.clear();
+  // the DOFs: the group's SPH particles (predictor-corrector, decay region lambda dt <= 1) and
+  // the verlet group's atoms (velocity Verlet, lambda dt <= 2), the latter weighted by 1/2 so
+  // that one region, lambda dt <= 1, serves both: the operator is W A with W = 1 or 1/2 per DOF,
+  // self-adjoint in the inner product of the masses m/W
+  const int vbit = verlet_group >= 0 ? group->bitmask[verlet_group] : 0;
+  dof_weight.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if ((mask[i] & groupbit) && sph->has_material(type[i])) {
+      dof_atoms.push_back(i);
+      dof_weight.push_back(1.0);
+    } else if (mask[i] & vbit) {
+      dof_atoms.push_back(i);
+      dof_weight.push_back(TimestepLimits::DECAY_PC / TimestepLimits::DECAY_VERLET);
+    }
+  }
+  const int n = (int) dof_atoms.size() * dim;
+
+  std::vector<double> vsave((size_t) nall * 3), m(n), q(n), qprev(n, 0.0), z(n), base(n, 0.0);
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) vsave[3 * i + d] = v[i][d];
+  for (int k = 0; k < n; k++) {
+    const int i = dof_atoms[k / dim];
+    m[k] = (atom->rmass ? atom->rmass[i] : atom->mass[type[i]]) / dof_weight[k / dim];
+  }
+  auto dot = [&](const std::vector<double> &a, const std::vector<double> &b) {
+    double loc = 0.0, all = 0.0;
+    for (int k = 0; k < n; k++) loc += m[k] * a[k] * b[k];
+    MPI_Allreduce(&loc, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  };
+
+  // the accelerations at zero group velocities (pressure, body and held forces), times s
+  std::vector<double> zero(n, 0.0);
+  trial_scale = 1.0;
+  viscous_operator(zero, base, zero);
+  // start vector: a hash of the atom ID and the component, in [-1, 1)
+  for (int k = 0; k < n; k++) {
+    uint64_t h = (uint64_t) atom->tag[dof_atoms[k / dim]] * 4 + (k % dim) + 0x9E3779B97F4A7C15ULL;
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+    h ^= h >> 31;
+    q[k] = 2.0 * (double) (h >> 11) * 0x1.0p-53 - 1.0;
+  }
+  double norm = sqrt(dot(q, q));
+  if (!(norm > 0.0)) return 0.0;
+  for (double &e : q) e /= norm;
+  // trial speeds of rms c0 keep the viscous accelerations well above the round-off of the
+  // pressure forces they are told apart from (the map is linear)
+  double cloc[2] = {0.0, (double) n}, call[2];
+  for (int k = 0; k < n; k++) cloc[0] = MAX(cloc[0], sph->eos_of(type[dof_atoms[k / dim]]).c0);
+  MPI_Allreduce(&cloc[0], &call[0], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&cloc[1], &call[1], 1, MPI_DOUBLE, MPI_SUM, world);
+  double qq = 0.0, qqall = 0.0;
+  for (int k = 0; k < n; k++) qq += q[k] * q[k];
+  MPI_Allreduce(&qq, &qqall, 1, MPI_DOUBLE, MPI_SUM, world);
+  trial_scale = (qqall > 0.0 && call[0] > 0.0) ? call[0] / sqrt(qqall / call[1]) : 1.0;
+
+  SPHDEM::LanczosTridiagonal T;
+  double beta = 0.0;
+  for (int j = 0; j < lanczos_steps; j++) {
+    viscous_operator(q, z, base);
+    for (int k = 0; k < n; k++) z[k] = -z[k];
+    const double alpha = dot(q, z);
+    for (int k = 0; k < n; k++) z[k] -= alpha * q[k] + beta * qprev[k];
+    T.alpha.push_back(alpha);
+    beta = sqrt(dot(z, z));
+    if (!(beta > 1.0e-12 * fabs(alpha))) break;    // an invariant subspace: T is exact
+    if (j + 1 < lanczos_steps) T.beta.push_back(beta);
+    for (int k = 0; k < n; k++) {
+      qprev[k] = q[k];
+      q[k] = z[k] / beta;
+    }
+  }
+
+  // put the velocities back, and the pair style's per-atom arrays with them
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) v[i][d] = vsave[3 * i + d];
+  memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
+  memset(drhoscratch, 0, sizeof(double) * nall);
+  sph->rates_into(fscratch, drhoscratch);
+  return MAX(T.largest(), 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   out = (A (s w) - base) / s, s = trial_scale: the accelerations of the group's SPH particles with velocities w (their
+   ghosts too), every other atom's as saved; base = A 0 removes what does not depend on w
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::viscous_operator(const std::vector<double> &w, std::vector<double> &out,
+                                      const std::vector<double> &base)
+{
+  double **v = atom->v;
+  const int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  const int dim = domain->dimension;
+  const int nd = (int) dof_atoms.size();
+  for (int a = 0; a < nd; a++)
+    for (int d = 0; d < dim; d++) v[dof_atoms[a]][d] = trial_scale * w[a * dim + d];
+  comm->forward_comm(this);
+  memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
+  memset(drhoscratch, 0, sizeof(double) * nall);
+  sph->rates_into(fscratch, drhoscratch);
+  if (force->newton_pair) comm->reverse_comm(this);
+  for (int a = 0; a < nd; a++) {
+    const int i = dof_atoms[a];
+    const double minv = 1.0 / (atom->rmass ? atom->rmass[i] : atom->mass[type[i]]);
+    const double w = dof_weight[a] / trial_scale;
+    for (int d = 0; d < dim; d++)
+      out[a * dim + d] = (fscratch[i][d] * minv - base[a * dim + d]) * w;
+  }
+}
+
+int FixSPHPredCorr::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                      int * /*pbc*/)
+{
+  double **v = atom->v;
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int d = 0; d < 3; d++) buf[m++] = v[list[k]][d];
+  return m;
+}
+
+void FixSPHPredCorr::unpack_forward_comm(int n, int first, double *buf)
+{
+  double **v = atom->v;
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int d = 0; d < 3; d++) v[i][d] = buf[m++];
+}
+
+int FixSPHPredCorr::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int d = 0; d < 3; d++) buf[m++] = fscratch[i][d];
+  return m;
+}
+
+void FixSPHPredCorr::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int d = 0; d < 3; d++) fscratch[list[k]][d] += buf[m++];
 }
 
 /* ----------------------------------------------------------------------
@@ -304,6 +533,7 @@ void FixSPHPredCorr::check_timestep()
 double FixSPHPredCorr::compute_vector(int n)
 {
   if (n < NLIMITS) return limits[n];
+  if (n == NOUTPUT - 1) return derived_viscous;
   return group_state(n - NLIMITS);
 }
 

@@ -14,6 +14,8 @@ FixStyle(sph/predcorr,FixSPHPredCorr);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixSPHPredCorr : public Fix {
@@ -39,27 +41,48 @@ class FixSPHPredCorr : public Fix {
   int maxsize_restart() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
  protected:
   enum { CHECK_NONE, CHECK_WARN, CHECK_ERROR };
+  enum { LIMITS_RULE, LIMITS_DERIVED };
   static constexpr int NSTATE = 8;    // vn[3], rhon, aprev[3], drhoprev
 
   double dtv;
   int move_flag;    // 0: integrate density only (virtual boundary particles)
   int check_mode;
-  int prev_valid;    // the stored rates of the previous step are valid
+  int limits_mode;      // LIMITS_DERIVED: the viscous limit from the code's operator as well
+  int lanczos_steps;    // Lanczos steps of that derivation
+  int verlet_group;     // atoms on velocity Verlet whose velocities that operator acts on too
+  int prev_valid;       // the stored rates of the previous step are valid
   double **state;
   class PairSPHQuinticViscous *sph;
   // global vector: 1-5 the time-step limits (stored at setup), 6-9 the fluid state (computed
-  // on request: mass, kinetic energy, largest |rho/rho0 - 1|, largest speed)
+  // on request: mass, kinetic energy, largest |rho/rho0 - 1|, largest speed), 10 the derived
+  // viscous limit (stored at setup)
   static constexpr int NLIMITS = 5;
-  static constexpr int NOUTPUT = 9;
+  static constexpr int NOUTPUT = 10;
   double limits[NLIMITS];    // cfl, viscous, force, min, dt
+  double derived_viscous;    // 1/lambda_max of the viscous operator (limits derived), or 0
+
+  // limits derived: the operator's scratch arrays (local and ghost rows), the atoms it acts on
+  double **fscratch;
+  double *drhoscratch;
+  int nscratch;
+  std::vector<int> dof_atoms;
+  std::vector<double> dof_weight;    // per DOF atom: its integrator's decay region, 1 or 1/2
+  double trial_scale;                // speed of the trial velocity fields
 
   void check_timestep();
   void check_density();
   double group_state(int);
   void store_rates();
+  double viscous_decay_rate();
+  void viscous_operator(const std::vector<double> &, std::vector<double> &,
+                        const std::vector<double> &);
 };
 
 }    // namespace LAMMPS_NS

@@ -511,6 +511,19 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   finish_step();
 }
 
+void PairSPHQuinticViscous::rates_into(double **fout, double *drhoout)
+{
+  // the passes tally with pass_evflag (and the DEM-type contacts with evflag): both off here,
+  // so that the energy and virial of the last compute() stay as they are
+  const int save[3] = {evflag, pass_evflag, eflag_either};
+  evflag = pass_evflag = eflag_either = 0;
+  prepare_step(1);
+  run_passes(atom->nlocal + atom->nghost, fout, drhoout);
+  evflag = save[0];
+  pass_evflag = save[1];
+  eflag_either = save[2];
+}
+
 // (the OpenMP executor needs nthreads copies of the ACC_ARRAY sums)
 void PairSPHQuinticViscous::prepare_step(int nthreads)
 {

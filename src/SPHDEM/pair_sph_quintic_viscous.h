@@ -61,6 +61,11 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   bool has_material(int itype) const { return material_set[itype] != 0; }
   // reproducible yes: the same result on any number of ranks (sphdem_pair_order.h)
   bool reproducible() const { return ordered != 0; }
+  // the rates of the current state (x, v, rho) into f and drho (local and ghost rows, zeroed
+  // by the caller; ghost rows not reverse-communicated), with no energy or virial tallies and
+  // atom->f and atom->drho untouched: to apply the linearised operator (fix sph/predcorr
+  // limits derived)
+  void rates_into(double **f, double *drho);
   // the SPH pair style of the run, alone or in a hybrid (sph/quintic/viscous or sph-dem/coupled),
   // or null
   static PairSPHQuinticViscous *find(class LAMMPS *lmp);

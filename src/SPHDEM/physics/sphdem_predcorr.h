@@ -49,13 +49,30 @@ struct PredictorCorrector {
      force    dt <= 0.25 sqrt(h / |a|_max)
      DEM      dt <= 0.2 sqrt(m_min / k_max)
    A limit that does not apply (mu = 0, a = 0, ...) is +infinity, written as a huge number.
+
+   Derived limit of a decaying spectrum (doc/Howto_stability.rst sec. 6, issue 21): the
+   single-evaluation predictor-corrector above, on y' = lambda y with z = lambda dt, has the
+   characteristic polynomial m^2 - (1 + 3z/2) m + z/2 and is stable for real -1 <= z <= 0. A
+   linear operator whose eigenvalues are real and <= 0 (the viscous operator), with largest
+   decay rate lambda_max (1/s), is therefore stable for
+     decay    dt <= 1 / lambda_max
+   with no safety factor (the bound is sharp; examples/stability measures it). Velocity Verlet
+   (fix nve: half kick, drift, force at the half-kick velocity, half kick) on v' = -lambda v
+   advances v_{n+1/2} by (1 - lambda dt) and is stable for lambda dt <= 2: the two regions are
+   DECAY_PC and DECAY_VERLET, in units of 1/lambda.
 ------------------------------------------------------------------------- */
 
 struct TimestepLimits {
   static constexpr double NONE = 1.0e300;
+  static constexpr double DECAY_PC = 1.0;
+  static constexpr double DECAY_VERLET = 2.0;
   static inline double cfl(double h, double c, double vmax) { return 0.25 * h / (c + vmax); }
   static inline double viscous(double h, double nu) { return nu > 0.0 ? 0.125 * h * h / nu : NONE; }
   static double force(double h, double amax);
+  static inline double decay(double lambda_max)
+  {
+    return lambda_max > 0.0 ? 1.0 / lambda_max : NONE;
+  }
   static double dem(double mmin, double kmax);
   static double dem_damped(double mmin, double kmax, double zeta);
 };
