@@ -460,13 +460,13 @@ TEST(SPHPredCorr, DerivedViscousLimitIsTheLatticeSpectrum)
 }
 
 // a run split by write_restart/read_restart continues as the unbroken run (issue 3, item 8)
-TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
+static void restart_check(const std::string &fixargs)
 {
   const std::string file = "sphdem_test_restart.bin";
-  auto setup = [](Lammps &L) {
+  auto setup = [&fixargs](Lammps &L) {
     L.cmds(lattice_2d(12, "p p p"));
     L.cmd("velocity all create 1.0e20 87287 dist gaussian mom yes");
-    L.cmd("fix int all sph/predcorr check none");
+    L.cmd("fix int all sph/predcorr check none" + fixargs);
     L.cmd("timestep 2.0e-5");
   };
   auto state = [](Lammps &L) {
@@ -482,11 +482,14 @@ TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
     return s;
   };
   std::vector<double> whole, split;
+  double twhole = 0.0, tsplit = 0.0, dtwhole = 0.0, dtsplit = 0.0;
   {
     Lammps L;
     setup(L);
     L.cmd("run 100 post no");
     whole = state(L);
+    twhole = L.eval("time");
+    dtwhole = L.eval("dt");
   }
   {
     Lammps L;
@@ -499,18 +502,75 @@ TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
     L.cmd("read_restart " + file);
     L.cmd("comm_modify vel yes");
     L.cmd("neighbor 3.0e-4 bin");
-    L.cmd("fix int all sph/predcorr check none");
+    L.cmd("fix int all sph/predcorr check none" + fixargs);
     L.cmd("run 50 post no");
     split = state(L);
+    tsplit = L.eval("time");
+    dtsplit = L.eval("dt");
   }
   std::remove(file.c_str());
   ASSERT_EQ(whole.size(), split.size());
   double worst = 0.0;
   for (size_t k = 0; k < whole.size(); k++) {
     const double scale = (k % 5 < 2) ? 1e-3 : ((k % 5 == 4) ? 1000.0 : 0.05);
-    worst = std::max(worst, std::fabs(whole[k] - split[k]) / scale);
+    double d = whole[k] - split[k];
+    if (k % 5 < 2) d -= 12.0e-3 * std::round(d / 12.0e-3);    // the restart remapped into the box
+    worst = std::max(worst, std::fabs(d) / scale);
   }
-  EXPECT_LT(worst, 1e-12) << "largest scaled difference " << worst;
+  EXPECT_LT(worst, 1e-12) << "largest scaled difference " << worst << fixargs;
+  EXPECT_EQ(twhole, tsplit) << fixargs;
+  EXPECT_EQ(dtwhole, dtsplit) << fixargs;
+}
+
+TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
+{
+  restart_check("");
+  // the adaptive step: the restart file carries the step, the schedule follows the step number
+  restart_check(" adapt 7 0.5");
+}
+
+// adapt N S: every N steps dt becomes S times the smallest limit at the current state, the CFL
+// one from the largest speed now (checked against 0.25 h / (c0 + v_max) from the group's speed,
+// f_int[9]); time is the sum of the steps taken; dtmax bounds it; bad input is an ERROR
+TEST(SPHPredCorr, AdaptiveStepFollowsTheLimitAndKeepsTime)
+{
+  Lammps L;
+  L.cmds(lattice_2d(10, "p p p", 1.0, "sph/quintic/viscous", 1.0e-3));
+  L.cmd("velocity all create 1.0e20 4928459 dist gaussian mom yes");    // ~ 1 m/s, 4.6 largest
+  L.cmd("fix int all sph/predcorr adapt 5 0.5");
+  L.cmd("timestep 1e-6");
+  double t = 0.0;
+  int changes = 0;
+  for (int n = 1; n <= 40; n++) {
+    const double dt = L.eval("dt");
+    L.cmd("run 1 post no");
+    t += dt;
+    EXPECT_NEAR(L.eval("time"), t, 1e-12 * t) << "step " << n;
+    if (n % 5 == 0) {
+      const double cfl = 0.25 * 1e-3 / (10.0 + L.eval("f_int[9]"));
+      EXPECT_NEAR(L.eval("f_int[1]"), cfl, 1e-12 * cfl) << "step " << n;
+      EXPECT_EQ(L.eval("dt"), 0.5 * std::min(L.eval("f_int[1]"), L.eval("f_int[3]")));
+      EXPECT_EQ(L.eval("dt"), L.eval("f_int[5]"));
+    } else {
+      EXPECT_EQ(L.eval("dt"), dt) << "step " << n;    // only on the steps divisible by N
+    }
+    if (L.eval("dt") != dt) changes++;
+  }
+  EXPECT_GE(changes, 4);    // the speeds change, so does the step
+  EXPECT_GT(L.eval("f_int[9]"), 0.3);
+  L.cmd("unfix int");
+  L.cmd("fix int all sph/predcorr adapt 1 0.5 dtmax 1e-6");
+  L.cmd("run 1 post no");
+  EXPECT_EQ(L.eval("dt"), 1e-6);
+
+  auto cmds = lattice_2d(4, "p p p");
+  for (const char *bad : {"adapt 0 0.5", "adapt 5 1.5", "adapt 5 0", "dtmax 1e-6", "adapt 5",
+                          "adapt 5 0.5 dtmax -1", "move no adapt 5 0.5"}) {
+    auto c = cmds;
+    c.push_back(std::string("fix int all sph/predcorr ") + bad);
+    const std::string err = error_of(c);
+    EXPECT_EQ(err.rfind("ERROR", 0), 0U) << bad << " -> " << err;
+  }
 }
 
 // the optional boundary repulsion against its formula: at rho = rho0 (p = 0), mu = 0 and

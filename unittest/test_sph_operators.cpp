@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -215,6 +216,32 @@ TEST(PredictorCorrector, IsSecondOrderForAHarmonicOscillator)
   EXPECT_GT(order, 1.8);
   EXPECT_LT(order, 2.2);
   EXPECT_LT(e1, 1e-4);
+}
+
+// fix sph/predcorr adapt changes dt between steps, the stored rates (not rate x dt) unchanged:
+// the scheme stays second order when the step jumps by a factor 2 every 20 steps (x'' = -x to
+// t = 1, h halved twice). A predictor that rescaled its stored increment at a jump would be
+// first order here (orders 1.08, 0.97 measured).
+TEST(PredictorCorrector, StaysSecondOrderWhenTheStepChanges)
+{
+  auto run = [](double h) {
+    double x = 1.0, v = 0.0, vn = 0.0, aprev = -x, t = 0.0;
+    while (t < 1.0) {
+      const double dt = std::min(h * ((int) std::floor(t / (20.0 * h)) % 2 ? 2.0 : 1.0), 1.0 - t);
+      PredictorCorrector::predict_position(x, v, dt);
+      PredictorCorrector::predict(v, vn, aprev, dt);
+      const double a = -x;
+      PredictorCorrector::correct_position(x, v, vn, dt);
+      PredictorCorrector::correct(v, vn, a, dt);
+      aprev = a;
+      t += dt;
+    }
+    return std::fabs(x - std::cos(1.0)) + std::fabs(v + std::sin(1.0));
+  };
+  const double e1 = run(0.005), e2 = run(0.0025), e3 = run(0.00125);    // orders 2.03, 2.00
+  EXPECT_GT(std::log2(e1 / e2), 1.8);
+  EXPECT_GT(std::log2(e2 / e3), 1.8);
+  EXPECT_LT(std::log2(e2 / e3), 2.2);
 }
 
 TEST(TimestepLimits, Formulas)

@@ -15,6 +15,8 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
+#include "output.h"
 #include "pair.h"
 #include "update.h"
 
@@ -33,13 +35,14 @@ using SPHDEM::TimestepLimits;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/predcorr [move yes|no] [check warn|error|none] [limits rule|derived]
-                             [lanczos N]
+                             [verlet GROUP] [lanczos N] [adapt N S] [dtmax DT]
 ------------------------------------------------------------------------- */
 
 FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), limits_mode(LIMITS_RULE),
-    lanczos_steps(60), verlet_group(-1), prev_valid(0), state(nullptr), sph(nullptr),
-    derived_viscous(0.0), fscratch(nullptr), drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
+    lanczos_steps(60), verlet_group(-1), adapt_every(0), adapt_safety(1.0), adapt_dtmax(0.0),
+    prev_valid(0), state(nullptr), sph(nullptr), derived_viscous(0.0), fscratch(nullptr),
+    drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
 {
   if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
     error->all(FLERR,
@@ -81,6 +84,23 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, iarg + 1, "Fix sph/predcorr verlet group {} does not exist",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "adapt") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr adapt", error);
+      adapt_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      adapt_safety = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (adapt_every < 1)
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr adapt interval must be >= 1 step, got {}",
+                   adapt_every);
+      if (!(adapt_safety > 0.0 && adapt_safety <= 1.0))
+        error->all(FLERR, iarg + 2, "Fix sph/predcorr adapt safety factor must be in (0,1], got {}",
+                   arg[iarg + 2]);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "dtmax") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr dtmax", error);
+      adapt_dtmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(adapt_dtmax > 0.0))
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr dtmax must be > 0, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "lanczos") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr lanczos", error);
       lanczos_steps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -92,6 +112,13 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, iarg, "Unknown fix sph/predcorr keyword {}", arg[iarg]);
     }
   }
+
+  if (adapt_dtmax > 0.0 && !adapt_every)
+    error->all(FLERR, "Fix sph/predcorr dtmax needs the adapt keyword");
+  if (adapt_every && !move_flag)
+    error->all(FLERR,
+               "Fix sph/predcorr adapt needs move yes (the fix that moves the particles "
+               "should set the step)");
 
   // with move no only the density is integrated: positions and velocities stay with other fixes
   time_integrate = move_flag;
@@ -131,7 +158,9 @@ FixSPHPredCorr::~FixSPHPredCorr()
 
 int FixSPHPredCorr::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  int mask = INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  if (adapt_every) mask |= END_OF_STEP;
+  return mask;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -238,6 +267,42 @@ void FixSPHPredCorr::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
+   adapt N S: every N steps (on the steps divisible by N, so that a restarted run keeps the
+   schedule) the step becomes S times the smallest limit at the current state: CFL with the
+   largest speed now, force with this step's accelerations, viscous (the derived one of the last
+   setup with limits derived, else the rule with the current densities), at most dtmax. The
+   change comes after the corrector, where the state is y_{n+1} and the stored rates are those of
+   step n+1/2: the next predictor takes its half step of the new length with them, which keeps
+   the scheme second order (physics/sphdem_predcorr.h). As fix dt/reset: the elapsed time is
+   booked at the old step, and the pair style, every fix and the output are told.
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::end_of_step()
+{
+  if (update->ntimestep % adapt_every) return;
+  double global[4];
+  rule_limits(global);
+  if (global[3] == 0.0) return;
+  const double viscous = (limits_mode == LIMITS_DERIVED) ? derived_viscous : global[1];
+  const double lim = MIN(global[0], MIN(viscous, global[2]));
+  limits[0] = global[0];
+  limits[1] = global[1];
+  limits[2] = global[2];
+  limits[3] = lim;
+  if (!(lim < TimestepLimits::NONE)) return;
+  double dt = adapt_safety * lim;
+  if (adapt_dtmax > 0.0) dt = MIN(dt, adapt_dtmax);
+  limits[4] = dt;
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+/* ----------------------------------------------------------------------
    every integrated SPH particle (of a type with an SPH material; DEM particles integrated by
    this fix carry no density) needs a density > 0 (the pressure and the viscous terms divide by
    rho^2): a 0 or negative density left by a missing or wrong 'set ... sph/rho' is an error,
@@ -281,7 +346,7 @@ void FixSPHPredCorr::check_density()
    time-step limits of MODEL.md sec. 5, printed at setup; warn or stop above the smallest
 ------------------------------------------------------------------------- */
 
-void FixSPHPredCorr::check_timestep()
+void FixSPHPredCorr::rule_limits(double *global)
 {
   double **v = atom->v;
   double *rho = atom->rho;
@@ -304,9 +369,14 @@ void FixSPHPredCorr::check_timestep()
     local[2] = MIN(local[2], TimestepLimits::force(h, amag));
     local[3] = 1.0;
   }
-  double global[4];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&local[3], &global[3], 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+void FixSPHPredCorr::check_timestep()
+{
+  double global[4];
+  rule_limits(global);
   limits[0] = global[0];
   limits[1] = global[1];
   limits[2] = global[2];

@@ -27,6 +27,7 @@ class FixSPHPredCorr : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
+  void end_of_step() override;
   void reset_dt() override;
   double compute_vector(int) override;
 
@@ -54,10 +55,13 @@ class FixSPHPredCorr : public Fix {
   double dtv;
   int move_flag;    // 0: integrate density only (virtual boundary particles)
   int check_mode;
-  int limits_mode;      // LIMITS_DERIVED: the viscous limit from the code's operator as well
-  int lanczos_steps;    // Lanczos steps of that derivation
-  int verlet_group;     // atoms on velocity Verlet whose velocities that operator acts on too
-  int prev_valid;       // the stored rates of the previous step are valid
+  int limits_mode;        // LIMITS_DERIVED: the viscous limit from the code's operator as well
+  int lanczos_steps;      // Lanczos steps of that derivation
+  int verlet_group;       // atoms on velocity Verlet whose velocities that operator acts on too
+  int adapt_every;        // adapt: the step is set every adapt_every steps (0: fixed step)
+  double adapt_safety;    // to adapt_safety times the smallest limit
+  double adapt_dtmax;     // and at most adapt_dtmax (0: no bound)
+  int prev_valid;         // the stored rates of the previous step are valid
   double **state;
   class PairSPHQuinticViscous *sph;
   // global vector: 1-5 the time-step limits (stored at setup), 6-9 the fluid state (computed
@@ -77,6 +81,7 @@ class FixSPHPredCorr : public Fix {
   double trial_scale;                // speed of the trial velocity fields
 
   void check_timestep();
+  void rule_limits(double *);
   void check_density();
   double group_state(int);
   void store_rates();
