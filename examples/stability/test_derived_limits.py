@@ -137,7 +137,8 @@ def main(argv=None):
             lmp_exe = os.environ['SPHDEM_LMP']
         with tempfile.TemporaryDirectory() as tmp:
             frozen = frozen_copy(deck, tmp)
-            sc = dl.deck_scene(frozen, {'N': 8}, tmp)
+            # (the edge is bisected over dtfac, so the step is the dtfac-1 one)
+            sc = dl.deck_scene(frozen, {'N': 8, 'dtfac': 1}, tmp)
             step = sc.extract_global('dt')
             p = {}
             J = dl.lammps_jacobian(sc, p, types=[1, 2, 3, 4, 5])

@@ -73,6 +73,9 @@ CONFIGS = [
     ('ours', 'morris/adami', ['poiseuille', 'couette'], 2, 1),   # + Adami boundary pass
     ('ours', 'full', ['tg'], 2, 1),
     ('ours', 'morris', ['tg'], 1, 1),
+    # at 2.3 x the rule, 0.23 dx^2/nu: 0.88 of the derived viscous limit (fix sph/predcorr
+    # limits derived; issue 21), which the deck then checks
+    ('ours', 'full-dt2.3', ['tg'], 2, 2.3),
     ('sph', 'taitwater/morris', ['poiseuille', 'couette', 'tg'], 1, 1),   # one pair loop
     ('sph', 'taitwater/morris-dt2', ['poiseuille', 'couette', 'tg'], 1, 2),
     # compute rheo/grad in initial_integrate and in pre_force (2), compute rheo/kernel
@@ -178,7 +181,11 @@ def deck_and_vars(code, option, problem, N, tend, dtfac):
         deck = {'poiseuille': 'poiseuille/in.poiseuille', 'couette': 'couette/in.couette',
                 'tg': 'taylor_green/in.taylor_green'}[problem]
         visc, _, bnd = option.partition('/')
+        visc = visc.split('-')[0]
         v = ['N', str(N), 'visc', visc, 'tend', repr(tend)]
+        if dtfac != 1:
+            v += ['dtfac', repr(dtfac)]
+            dt *= dtfac
         if bnd:
             v += ['bnd', bnd]
         if problem == 'tg':
