@@ -71,6 +71,8 @@ CONFIGS = [
     ('ours', 'full/adami', ['poiseuille', 'couette'], 3, 1),     # + Adami boundary pass
     ('ours', 'morris/paper', ['poiseuille', 'couette'], 1, 1),   # force pass
     ('ours', 'morris/adami', ['poiseuille', 'couette'], 2, 1),   # + Adami boundary pass
+    # at 2.3 x the rule: 0.88 of the derived viscous limit with the Adami walls (issue 21)
+    ('ours', 'morris-dt2.3/adami', ['poiseuille', 'couette'], 2, 2.3),
     ('ours', 'full', ['tg'], 2, 1),
     ('ours', 'morris', ['tg'], 1, 1),
     # at 2.3 x the rule, 0.23 dx^2/nu: 0.88 of the derived viscous limit (fix sph/predcorr
