@@ -10,6 +10,14 @@ foreach(visc full morris)
     CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3 --tol 0.02
     LABELS sph)
 endforeach()
+# the same with the adaptive step (fix sph/predcorr limits derived adapt 10 0.9): from step 10 at
+# 0.9 of the derived limit, 2.3 times the deck's step; the decay rate from the run's own time
+# column stays within 2% (time is the sum of the steps), on 1 and 2 ranks alike
+sphdem_deck_test(NAME taylor_green_adapt DIR examples/taylor_green INPUT in.taylor_green
+  VARS N 64 visc full adapt 0.9 COMPARE final.dump
+  CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3 --tol 0.02
+        --step-change 2.0
+  LABELS sph)
 # the arrangement metric (arrangement.py): zero on the lattice (its kernel moment is m0 I), growing
 # with the deck's disorder f
 add_test(NAME deck.taylor_green.arrangement

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Kinetic-energy decay of the 2D Taylor-Green vortex against exp(-4 nu k^2 t).
 
-    check_decay.py ke.dat --nu 1e-6 --L 1e-3 [--tol 0.02] [--png ke.png]
+    check_decay.py ke.dat --nu 1e-6 --L 1e-3 [--tol 0.02] [--png ke.png] [--step-change R]
 
 ke.dat is written by in.taylor_green (columns: time, KE, KE_exact). The decay rate is the
 least-squares slope of ln KE against t; its relative error against 4 nu k^2 (k = 2 pi/L) must
-be below --tol (MODEL.md sec. 5, issue 3: 2% at 64 particles per period).
+be below --tol (MODEL.md sec. 5, issue 3: 2% at 64 particles per period). --step-change R (with
+-var adapt, fix sph/predcorr adapt) also asserts that the time step changed by at least the
+factor R: the rows come every nout steps, so their time spacings scale with the step. It also
+asserts the final KE within --tol of KE_exact at the run's own time.
 """
 import argparse
 import sys
@@ -20,6 +23,7 @@ def main():
     ap.add_argument('--L', type=float, default=1e-3)
     ap.add_argument('--tol', type=float, default=None)
     ap.add_argument('--png', default=None)
+    ap.add_argument('--step-change', type=float, default=None)
     a = ap.parse_args()
 
     d = np.loadtxt(a.ke, comments='#', ndmin=2)
@@ -44,9 +48,27 @@ def main():
         fig.tight_layout()
         fig.savefig(a.png, dpi=110)
         print('wrote', a.png)
+    ok = True
+    if a.step_change is not None:
+        dts = np.diff(t)
+        ratio = dts.max() / dts.min()
+        good = ratio >= a.step_change
+        ok = ok and good
+        print(f'{"PASS" if good else "FAIL"}: the spacing of the rows (the time step) changed by '
+              f'{ratio:.4g}, at least {a.step_change}')
+        # the time itself: the final KE against KE_exact at the run's own time (a time that booked
+        # the steps before a change at the new step would be off by their difference, and
+        # KE_exact with it: 5% at the deck's first change)
+        fin = abs(ke[-1] / d[-1, 2] - 1.0)
+        good = a.tol is None or fin <= a.tol
+        ok = ok and good
+        print(f'{"PASS" if good else "FAIL"}: final KE / exp(-4 nu k^2 t) - 1 = {fin:.5f} at '
+              f't = {t[-1]:.5g} s')
     if a.tol is not None:
-        ok = err <= a.tol
-        print(f'{"PASS" if ok else "FAIL"}: decay-rate error {err:.5f}, tolerance {a.tol}')
+        good = err <= a.tol
+        ok = ok and good
+        print(f'{"PASS" if good else "FAIL"}: decay-rate error {err:.5f}, tolerance {a.tol}')
+    if a.tol is not None or a.step_change is not None:
         sys.exit(0 if ok else 1)
 
 
