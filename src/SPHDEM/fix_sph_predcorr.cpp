@@ -481,10 +481,11 @@ double FixSPHPredCorr::viscous_decay_rate()
     return all;
   };
 
-  // the accelerations at zero group velocities (pressure, body and held forces), times s
+  // the accelerations at zero DOF velocities (pressure, body and held forces)
   std::vector<double> zero(n, 0.0);
   trial_scale = 1.0;
   viscous_operator(zero, base, zero);
+  for (int k = 0; k < n; k++) base[k] /= dof_weight[k / dim];    // the raw accelerations
   // start vector: a hash of the atom ID and the component, in [-1, 1)
   for (int k = 0; k < n; k++) {
     uint64_t h = (uint64_t) atom->tag[dof_atoms[k / dim]] * 4 + (k % dim) + 0x9E3779B97F4A7C15ULL;
@@ -493,8 +494,19 @@ double FixSPHPredCorr::viscous_decay_rate()
     h ^= h >> 31;
     q[k] = 2.0 * (double) (h >> 11) * 0x1.0p-53 - 1.0;
   }
-  double norm = sqrt(dot(q, q));
-  if (!(norm > 0.0)) return 0.0;
+  // put the velocities back, and the pair style's per-atom arrays with them
+  auto restore = [&]() {
+    for (int i = 0; i < nall; i++)
+      for (int d = 0; d < 3; d++) v[i][d] = vsave[3 * i + d];
+    memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
+    memset(drhoscratch, 0, sizeof(double) * nall);
+    sph->rates_into(fscratch, drhoscratch);
+  };
+  const double norm = sqrt(dot(q, q));
+  if (!(norm > 0.0)) {    // no DOFs on any rank
+    restore();
+    return 0.0;
+  }
   for (double &e : q) e /= norm;
   // trial speeds of rms c0 keep the viscous accelerations well above the round-off of the
   // pressure forces they are told apart from (the map is linear)
@@ -524,18 +536,14 @@ double FixSPHPredCorr::viscous_decay_rate()
     }
   }
 
-  // put the velocities back, and the pair style's per-atom arrays with them
-  for (int i = 0; i < nall; i++)
-    for (int d = 0; d < 3; d++) v[i][d] = vsave[3 * i + d];
-  memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
-  memset(drhoscratch, 0, sizeof(double) * nall);
-  sph->rates_into(fscratch, drhoscratch);
+  restore();
   return MAX(T.largest(), 0.0);
 }
 
 /* ----------------------------------------------------------------------
-   out = (A (s w) - base) / s, s = trial_scale: the accelerations of the group's SPH particles with velocities w (their
-   ghosts too), every other atom's as saved; base = A 0 removes what does not depend on w
+   out = W (A (s w) - base) / s, s = trial_scale, W = dof_weight: the accelerations of the DOF
+   atoms with velocities s w (their ghosts too), every other atom's as saved; base = A 0 removes
+   what does not depend on w
 ------------------------------------------------------------------------- */
 
 void FixSPHPredCorr::viscous_operator(const std::vector<double> &w, std::vector<double> &out,
