@@ -11,6 +11,20 @@ add_test(NAME deck.boudinage.reduced
 set_tests_properties(deck.boudinage.reduced PROPERTIES LABELS "deck;coupled;boudinage"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
 
+# the limit derived again during the run (fix sph/predcorr limits derived rederive 100, issue 21)
+# stops a step 1.4 times the deck's (mu 2, nl 5) before any atom is lost: the matrix compacts at
+# the layer, and at step 15800 the derived limit falls below the step, as one fluid particle
+# there starts to grow (without the check the run loses atoms at about step 15850)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/decks/boudinage_rederive)
+add_test(NAME deck.boudinage.rederive_catches
+  COMMAND ${CMAKE_BINARY_DIR}/lmp -in ${_ex}/boudinage/in.boudinage -var srcdir ${_ex}/boudinage
+          -var mu 2 -var dtfac 1.4 -var pccheck error -log log.lammps
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/decks/boudinage_rederive)
+set_tests_properties(deck.boudinage.rederive_catches PROPERTIES LABELS "deck;coupled;boudinage;stability"
+  ENVIRONMENT "${SPHDEM_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "at step [0-9]+ the timestep [^ ]+ exceeds the derived viscous limit"
+  FAIL_REGULAR_EXPRESSION "Lost atoms")
+
 # hydraulic fracturing, three packings (seeds 2013, 1, 2) x mu = 1e-3, 0.1, 5 Pa s: every run
 # starts its crack at the notch after the pump started, the notch pressure exceeds the confining
 # stress and the crack breaks through (--check-physics); with the packing's offset removed, the

@@ -138,9 +138,10 @@ TEST(Fuzz, PairSPHDEMCoupled)
 
 TEST(Fuzz, FixSPHPredCorr)
 {
-  const std::vector<std::string> kw = {"move", "check",  "warn",  "error",   "none",    "yes",
-                                       "no",   "limits", "rule",  "derived", "lanczos", "1",
-                                       "60",   "-3",     "adapt", "dtmax",   "verlet",  "dem"};
+  const std::vector<std::string> kw = {"move",    "check",  "warn",   "error",   "none",
+                                       "yes",     "no",     "limits", "rule",    "derived",
+                                       "lanczos", "1",      "60",     "-3",      "adapt",
+                                       "dtmax",   "verlet", "dem",    "rederive"};
   fuzz("sph/predcorr", 400, 404, [&](std::mt19937 &rng) {
     return std::vector<std::string>{"pair_style sph/quintic/viscous",
                                     "pair_coeff * * 1000 10 1 1e-3",

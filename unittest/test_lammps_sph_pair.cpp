@@ -564,8 +564,21 @@ TEST(SPHPredCorr, AdaptiveStepFollowsTheLimitAndKeepsTime)
   EXPECT_EQ(L.eval("dt"), 1e-6);
 
   auto cmds = lattice_2d(4, "p p p");
-  for (const char *bad : {"adapt 0 0.5", "adapt 5 1.5", "adapt 5 0", "dtmax 1e-6", "adapt 5",
-                          "adapt 5 0.5 dtmax -1", "move no adapt 5 0.5"}) {
+  // rederive M: on a lattice at rest the limit derived again equals the setup's
+  {
+    Lammps R;
+    R.cmds(lattice_2d(8, "p p p", 1.0, "sph/quintic/viscous", 10.0));
+    R.cmd("fix int all sph/predcorr limits derived rederive 5");
+    R.cmd("timestep 1e-6");
+    R.cmd("run 0 post no");
+    const double at_setup = R.eval("f_int[10]");
+    R.cmd("run 10 post no");
+    EXPECT_NEAR(R.eval("f_int[10]"), at_setup, 1e-12 * at_setup);
+    EXPECT_GT(at_setup, 0.0);
+  }
+  for (const char *bad :
+       {"adapt 0 0.5", "adapt 5 1.5", "adapt 5 0", "dtmax 1e-6", "adapt 5", "adapt 5 0.5 dtmax -1",
+        "move no adapt 5 0.5", "rederive 10", "limits derived rederive -1"}) {
     auto c = cmds;
     c.push_back(std::string("fix int all sph/predcorr ") + bad);
     const std::string err = error_of(c);

@@ -35,14 +35,14 @@ using SPHDEM::TimestepLimits;
 
 /* ----------------------------------------------------------------------
    fix ID group sph/predcorr [move yes|no] [check warn|error|none] [limits rule|derived]
-                             [verlet GROUP] [lanczos N] [adapt N S] [dtmax DT]
+                             [verlet GROUP] [lanczos N] [rederive M] [adapt N S] [dtmax DT]
 ------------------------------------------------------------------------- */
 
 FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), limits_mode(LIMITS_RULE),
     lanczos_steps(60), verlet_group(-1), adapt_every(0), adapt_safety(1.0), adapt_dtmax(0.0),
-    prev_valid(0), state(nullptr), sph(nullptr), derived_viscous(0.0), fscratch(nullptr),
-    drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
+    rederive_every(0), prev_valid(0), state(nullptr), sph(nullptr), derived_viscous(0.0),
+    setup_derived(0.0), fscratch(nullptr), drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
 {
   if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
     error->all(FLERR,
@@ -101,6 +101,13 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
       if (!(adapt_dtmax > 0.0))
         error->all(FLERR, iarg + 1, "Fix sph/predcorr dtmax must be > 0, got {}", arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "rederive") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr rederive", error);
+      rederive_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rederive_every < 0)
+        error->all(FLERR, iarg + 1, "Fix sph/predcorr rederive must be >= 0 steps, got {}",
+                   rederive_every);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "lanczos") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/predcorr lanczos", error);
       lanczos_steps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -113,6 +120,8 @@ FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
+  if (rederive_every && limits_mode != LIMITS_DERIVED)
+    error->all(FLERR, "Fix sph/predcorr rederive needs limits derived");
   if (adapt_dtmax > 0.0 && !adapt_every)
     error->all(FLERR, "Fix sph/predcorr dtmax needs the adapt keyword");
   if (adapt_every && !move_flag)
@@ -160,6 +169,7 @@ int FixSPHPredCorr::setmask()
 {
   int mask = INITIAL_INTEGRATE | FINAL_INTEGRATE;
   if (adapt_every) mask |= END_OF_STEP;
+  if (rederive_every) mask |= POST_FORCE;
   return mask;
 }
 
@@ -264,6 +274,30 @@ void FixSPHPredCorr::final_integrate()
     PredictorCorrector::correct(rho[i], s[3], drho[i], dtv);
     s[7] = drho[i];
   }
+}
+
+/* ----------------------------------------------------------------------
+   rederive M (limits derived): every M steps the derived viscous limit is found again, after
+   the forces of the step, where positions, ghosts and the pair style's arrays are those of the
+   predicted state: a run whose particles compact (an interface, a clump) raises its viscous
+   decay rate above that of its initial state. The check of the setup is then repeated (warn or
+   stop, with the step), and adapt takes the new limit.
+------------------------------------------------------------------------- */
+
+void FixSPHPredCorr::post_force(int /*vflag*/)
+{
+  if (update->ntimestep % rederive_every) return;
+  if (!move_flag) return;
+  const double lambda = viscous_decay_rate();
+  derived_viscous = TimestepLimits::decay(lambda);
+  limits[3] = MIN(limits[0], MIN(derived_viscous, limits[2]));
+  if (check_mode == CHECK_NONE || !(dtv > derived_viscous)) return;
+  const std::string msg = fmt::format(
+      "Fix sph/predcorr: at step {} the timestep {:.4g} exceeds the derived viscous limit {:.4g} "
+      "(lambda_max = {:.6g} 1/s; at the last setup {:.4g})",
+      update->ntimestep, dtv, derived_viscous, lambda, setup_derived);
+  if (check_mode == CHECK_ERROR) error->all(FLERR, msg);
+  if (comm->me == 0) error->warning(FLERR, msg);
 }
 
 /* ----------------------------------------------------------------------
@@ -389,6 +423,7 @@ void FixSPHPredCorr::check_timestep()
     lambda = viscous_decay_rate();
     derived_viscous = TimestepLimits::decay(lambda);
   }
+  setup_derived = derived_viscous;
   const double viscous = (limits_mode == LIMITS_DERIVED) ? derived_viscous : global[1];
   limits[3] = MIN(global[0], MIN(viscous, global[2]));
   if (check_mode == CHECK_NONE || global[3] == 0.0) return;

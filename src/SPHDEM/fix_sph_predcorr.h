@@ -28,6 +28,7 @@ class FixSPHPredCorr : public Fix {
   void initial_integrate(int) override;
   void final_integrate() override;
   void end_of_step() override;
+  void post_force(int) override;
   void reset_dt() override;
   double compute_vector(int) override;
 
@@ -61,6 +62,7 @@ class FixSPHPredCorr : public Fix {
   int adapt_every;        // adapt: the step is set every adapt_every steps (0: fixed step)
   double adapt_safety;    // to adapt_safety times the smallest limit
   double adapt_dtmax;     // and at most adapt_dtmax (0: no bound)
+  int rederive_every;     // limits derived: derived again every rederive_every steps (0: at setup)
   int prev_valid;         // the stored rates of the previous step are valid
   double **state;
   class PairSPHQuinticViscous *sph;
@@ -71,6 +73,7 @@ class FixSPHPredCorr : public Fix {
   static constexpr int NOUTPUT = 10;
   double limits[NLIMITS];    // cfl, viscous, force, min, dt
   double derived_viscous;    // 1/lambda_max of the viscous operator (limits derived), or 0
+  double setup_derived;      // its value at the last setup
 
   // limits derived: the operator's scratch arrays (local and ghost rows), the atoms it acts on
   double **fscratch;
