@@ -290,7 +290,7 @@ void FixSPHPredCorr::post_force(int /*vflag*/)
   if (!move_flag) return;
   const double lambda = viscous_decay_rate();
   derived_viscous = TimestepLimits::decay(lambda);
-  limits[3] = MIN(limits[0], MIN(derived_viscous, limits[2]));
+  limits[3] = smallest_limit();
   if (check_mode == CHECK_NONE || !(dtv > derived_viscous)) return;
   const std::string msg = fmt::format(
       "Fix sph/predcorr: at step {} the timestep {:.4g} exceeds the derived viscous limit {:.4g} "
@@ -317,12 +317,8 @@ void FixSPHPredCorr::end_of_step()
   double global[4];
   rule_limits(global);
   if (global[3] == 0.0) return;
-  const double viscous = (limits_mode == LIMITS_DERIVED) ? derived_viscous : global[1];
-  const double lim = MIN(global[0], MIN(viscous, global[2]));
-  limits[0] = global[0];
-  limits[1] = global[1];
-  limits[2] = global[2];
-  limits[3] = lim;
+  for (int k = 0; k < 3; k++) limits[k] = global[k];
+  const double lim = limits[3] = smallest_limit();
   if (!(lim < TimestepLimits::NONE)) return;
   double dt = adapt_safety * lim;
   if (adapt_dtmax > 0.0) dt = MIN(dt, adapt_dtmax);
@@ -407,13 +403,23 @@ void FixSPHPredCorr::rule_limits(double *global)
   MPI_Allreduce(&local[3], &global[3], 1, MPI_DOUBLE, MPI_MAX, world);
 }
 
+// the viscous limit that the check and adapt use (derived, or the rule of thumb), and the
+// smallest of CFL, it and force, from limits[0..2]
+double FixSPHPredCorr::viscous_in_use() const
+{
+  return (limits_mode == LIMITS_DERIVED) ? derived_viscous : limits[1];
+}
+
+double FixSPHPredCorr::smallest_limit() const
+{
+  return MIN(limits[0], MIN(viscous_in_use(), limits[2]));
+}
+
 void FixSPHPredCorr::check_timestep()
 {
   double global[4];
   rule_limits(global);
-  limits[0] = global[0];
-  limits[1] = global[1];
-  limits[2] = global[2];
+  for (int k = 0; k < 3; k++) limits[k] = global[k];
   limits[4] = dtv;
   // limits derived: the viscous limit from the code's own operator replaces the rule of thumb
   // in the check (the CFL and force limits stay: doc/Howto_stability.rst sec. 6)
@@ -424,8 +430,8 @@ void FixSPHPredCorr::check_timestep()
     derived_viscous = TimestepLimits::decay(lambda);
   }
   setup_derived = derived_viscous;
-  const double viscous = (limits_mode == LIMITS_DERIVED) ? derived_viscous : global[1];
-  limits[3] = MIN(global[0], MIN(viscous, global[2]));
+  const double viscous = viscous_in_use();
+  limits[3] = smallest_limit();
   if (check_mode == CHECK_NONE || global[3] == 0.0) return;
 
   auto show = [](double l) {

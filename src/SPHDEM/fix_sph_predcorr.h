@@ -85,6 +85,8 @@ class FixSPHPredCorr : public Fix {
 
   void check_timestep();
   void rule_limits(double *);
+  double viscous_in_use() const;
+  double smallest_limit() const;
   void check_density();
   double group_state(int);
   void store_rates();

@@ -31,11 +31,6 @@ namespace SPHDEM {
 struct LanczosTridiagonal {
   std::vector<double> alpha, beta;    // diagonal, and the off-diagonal beta_0 .. beta_{k-2}
 
-  void clear()
-  {
-    alpha.clear();
-    beta.clear();
-  }
   // the largest eigenvalue of T_k, by bisection on its Sturm sequence within the Gershgorin
   // interval (to 1e-14 of its width)
   double largest() const
