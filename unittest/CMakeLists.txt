@@ -25,13 +25,18 @@ set(SPHDEM_TEST_ENV
   "OMPI_MCA_rmaps_base_oversubscribe=1"
   ${SPHDEM_SANITIZE_ENV})
 
-foreach(t plugin sph_pair dem coupled fuzz omp)
+foreach(t plugin sph_pair dem coupled fuzz omp rheology)
   add_executable(test_lammps_${t} test_lammps_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_lammps_${t} PRIVATE lammps lammps_shared sphdem_physics GTest::gtest)
   target_include_directories(test_lammps_${t} PRIVATE "${CMAKE_SOURCE_DIR}/src/SPHDEM")
   add_dependencies(test_lammps_${t} sphdemplugin)
+  # the power-law tests carry the label rheology (one label: a list does not pass through)
+  set(_label lammps)
+  if(t STREQUAL "rheology")
+    set(_label rheology)
+  endif()
   gtest_discover_tests(test_lammps_${t} TEST_PREFIX "lammps." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "lammps" ENVIRONMENT "${SPHDEM_TEST_ENV}"
+                       PROPERTIES LABELS "${_label}" ENVIRONMENT "${SPHDEM_TEST_ENV}"
                        DISCOVERY_MODE PRE_TEST)
 endforeach()
 

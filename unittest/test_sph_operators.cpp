@@ -6,6 +6,7 @@
 #include "physics/sphdem_lanczos.h"
 #include "physics/sphdem_predcorr.h"
 #include "physics/sphdem_sph_stress.h"
+#include "physics/sphdem_viscosity.h"
 
 #include <gtest/gtest.h>
 
@@ -307,4 +308,62 @@ TEST(LanczosTridiagonal, LargestEigenvalueOfTheLaplacian)
   }
   LanczosTridiagonal empty;
   EXPECT_EQ(empty.largest(), 0.0);
+}
+
+// the strain-rate invariant eII = sqrt(D':D'/2) from the code's eps = 2 D' (Voigt), against the
+// tensor written out: pure shear gives |e|, simple shear |g|/2, in 2D plane strain and in 3D;
+// a compressive 2D field keeps its out-of-plane deviatoric part
+TEST(ViscosityLaw, StrainRateInvariantOfKnownFields)
+{
+  const double e = 0.7, g = -1.9, tf = 2.0 / 3.0;
+  auto eps2 = [&](double gxx, double gxy, double gyx, double gyy, double *eps) {
+    const double G[4] = {gxx, gxy, gyx, gyy};    // G[a][b] = dv^b/dx^a
+    strain_from_velgrad<2>(eps, G, tf);
+  };
+  double eps[6];
+  eps2(e, 0.0, 0.0, -e, eps);
+  EXPECT_NEAR(std::sqrt(strain_rate_invariant_sq<2>(eps)), e, 1e-15);
+  eps2(0.0, 0.0, g, 0.0, eps);    // v_x = g y: dv^x/dy = G[1][0]
+  EXPECT_NEAR(std::sqrt(strain_rate_invariant_sq<2>(eps)), std::fabs(g) / 2.0, 1e-15);
+  // uniform compression v = -c (x, y), plane strain: D' = -c diag(1/3, 1/3, -2/3)
+  const double c = 0.4;
+  eps2(-c, 0.0, 0.0, -c, eps);
+  const double ref = std::sqrt(0.5 * c * c * (1.0 / 9 + 1.0 / 9 + 4.0 / 9));
+  EXPECT_NEAR(std::sqrt(strain_rate_invariant_sq<2>(eps)), ref, 1e-15);
+  // 3D: simple shear in xz and axisymmetric extension (e, -e/2, -e/2): eII = e sqrt(3)/2
+  double G3[9] = {0, 0, 0, 0, 0, 0, g, 0, 0};    // v_x = g z
+  strain_from_velgrad<3>(eps, G3, tf);
+  EXPECT_NEAR(std::sqrt(strain_rate_invariant_sq<3>(eps)), std::fabs(g) / 2.0, 1e-15);
+  double A3[9] = {e, 0, 0, 0, -e / 2, 0, 0, 0, -e / 2};
+  strain_from_velgrad<3>(eps, A3, tf);
+  EXPECT_NEAR(std::sqrt(strain_rate_invariant_sq<3>(eps)), e * std::sqrt(3.0) / 2.0, 1e-15);
+}
+
+// the law: Newtonian returns mu, n = 1 returns K, the bounds at rest and at high rate, and the
+// tangent of tau(e) = mu(e) e along e is n mu (finite differences), which tangent_factor bounds
+TEST(ViscosityLaw, PowerLawValuesBoundsAndTangent)
+{
+  ViscosityLaw newt;
+  newt.set_newtonian(3.5);
+  EXPECT_EQ(newt.mu(0.0), 3.5);
+  EXPECT_EQ(newt.mu(1e6), 3.5);
+  EXPECT_EQ(newt.tangent_factor(), 1.0);
+  ViscosityLaw one;
+  one.set_power(3.5, 1.0, 1.0, 10.0);
+  EXPECT_EQ(one.mu(0.0), 3.5);
+  EXPECT_EQ(one.mu(0.37), 3.5);
+  for (double n : {0.3, 0.5, 3.0, 5.0}) {
+    ViscosityLaw law;
+    law.set_power(2.0, n, 1e-3, 1e3);
+    EXPECT_EQ(law.mu(0.0), n < 1.0 ? 1e3 : 1e-3) << n;
+    EXPECT_EQ(law.mu(1e30), n < 1.0 ? 1e-3 : 1e3) << n;
+    const double e = 0.8;
+    EXPECT_NEAR(law.mu(e * e), 2.0 * std::pow(e, n - 1.0), 1e-14) << n;
+    const double de = 1e-6 * e;
+    const double dtau =
+        ((e + de) * law.mu((e + de) * (e + de)) - (e - de) * law.mu((e - de) * (e - de))) /
+        (2.0 * de);
+    EXPECT_NEAR(dtau / law.mu(e * e), n, 1e-8) << n;
+    EXPECT_EQ(law.tangent_factor(), std::max(1.0, n)) << n;
+  }
 }

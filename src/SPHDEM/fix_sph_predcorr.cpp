@@ -395,7 +395,8 @@ void FixSPHPredCorr::rule_limits(double *global)
     const double amag =
         sqrt(state[i][4] * state[i][4] + state[i][5] * state[i][5] + state[i][6] * state[i][6]);
     local[0] = MIN(local[0], TimestepLimits::cfl(h, c, vmag));
-    local[1] = MIN(local[1], TimestepLimits::viscous(h, sph->mu_of(t) / rho[i]));
+    // a power-law material: its stiffest response at the last forces, max(1, n) mu_eff
+    local[1] = MIN(local[1], TimestepLimits::viscous(h, sph->mu_stiff_at(i) / rho[i]));
     local[2] = MIN(local[2], TimestepLimits::force(h, amag));
     local[3] = 1.0;
   }
@@ -522,6 +523,10 @@ double FixSPHPredCorr::viscous_decay_rate()
     return all;
   };
 
+  // a power-law material: the viscosities held at their stiffest values of the last forces
+  // (the frozen-viscosity operator, scaled to the law's tangent), not taken from the trial
+  // velocities; restore() lets them follow the strain rate again
+  sph->freeze_viscosity(true);
   // the accelerations at zero DOF velocities (pressure, body and held forces)
   std::vector<double> zero(n, 0.0);
   trial_scale = 1.0;
@@ -541,6 +546,7 @@ double FixSPHPredCorr::viscous_decay_rate()
       for (int d = 0; d < 3; d++) v[i][d] = vsave[3 * i + d];
     memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
     memset(drhoscratch, 0, sizeof(double) * nall);
+    sph->freeze_viscosity(false);
     sph->rates_into(fscratch, drhoscratch);
   };
   const double norm = sqrt(dot(q, q));

@@ -35,7 +35,9 @@ using SPHDEM::SymTensor;
 using SPHDEM::Values;
 
 namespace {
-enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2 };
+// COMM_WALLMU: the Shepard sums of the boundary viscosity (reverse), then mu_eff and the
+// stress record of every atom (forward)
+enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2, COMM_WALLMU = 3 };
 // a row of a contiguous LAMMPS n x 3 array (x, v, f), as the OPENMP package's dbl3_t
 struct vec3 {
   double x, y, z;
@@ -47,11 +49,11 @@ struct vec3 {
 PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     Pair(lmp), visc_request(VISC_FULL), visc_mode(VISC_NONE), trace_factor(2.0 / 3.0), dim(3),
     bnd_mode(BND_PAPER), bnd_groupbit(0), bnd_linear(0), rep_groupbit(0), ordered(0),
-    sorted_build(-1), hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr), sfac(nullptr),
-    vol(nullptr), pressure(nullptr), veff(nullptr), bsum(nullptr), ssum(nullptr), ncomp(6),
-    ngrad(9), stab_beta(0.0), iface_mode(IFACE_PLAIN), comm_stage(COMM_EPS), layout_have(-1),
-    nthr_alloc(1), maxpair_i(0), maxpair(0), pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr),
-    pair_w(nullptr)
+    sorted_build(-1), varmu(0), hcoeff(nullptr), nmax(0), eps(nullptr), gradv(nullptr),
+    sfac(nullptr), vol(nullptr), pressure(nullptr), mueff(nullptr), frozen(0), veff(nullptr),
+    bsum(nullptr), ssum(nullptr), ncomp(6), ngrad(9), stab_beta(0.0), iface_mode(IFACE_PLAIN),
+    comm_stage(COMM_EPS), layout_have(-1), nthr_alloc(1), maxpair_i(0), maxpair(0),
+    pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   restartinfo = 1;
@@ -75,6 +77,7 @@ PairSPHQuinticViscous::~PairSPHQuinticViscous()
   memory->destroy(sfac);
   memory->destroy(vol);
   memory->destroy(pressure);
+  memory->destroy(mueff);
   memory->destroy(veff);
   memory->destroy(bsum);
   memory->destroy(ssum);
@@ -101,6 +104,7 @@ void PairSPHQuinticViscous::allocate()
     }
   eos.assign(n, SPHDEM::TaitEOS());
   mu.assign(n, 0.0);
+  law.assign(n, SPHDEM::ViscosityLaw());
   material_set.assign(n, 0);
   kern.assign((size_t) n * n, QuinticKernel());
   diffc.assign((size_t) n * n, 0.0);
@@ -254,16 +258,18 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J rho0 c0 mu h [gamma g]   material of types I (I..J must be a diagonal block)
+   pair_coeff I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max]
+                                           material of types I (I..J must be a diagonal block);
+                                           with powerlaw the mu column is the consistency K
    pair_coeff I J h                        smoothing length of a mixed pair only
 ------------------------------------------------------------------------- */
 
 void PairSPHQuinticViscous::coeff(int narg, char **arg)
 {
-  if (narg != 3 && narg != 6 && narg != 8)
+  if (narg != 3 && narg < 6)
     error->all(FLERR,
                "Incorrect args for pair_coeff sph/quintic/viscous: expected "
-               "'I J rho0 c0 mu h [gamma g]' or 'I J h'");
+               "'I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max]' or 'I J h'");
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -284,10 +290,47 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
     const double c0 = utils::numeric(FLERR, arg[3], false, lmp);
     const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
     int gamma = 7;
-    if (narg == 8) {
-      if (strcmp(arg[6], "gamma") != 0)
-        error->all(FLERR, 6, "Unknown pair_coeff sph/quintic/viscous keyword {}", arg[6]);
-      gamma = utils::inumeric(FLERR, arg[7], false, lmp);
+    SPHDEM::ViscosityLaw vlaw;
+    vlaw.set_newtonian(mu_one);
+    for (int iarg = 6; iarg < narg;) {
+      if (strcmp(arg[iarg], "gamma") == 0) {
+        if (iarg + 2 > narg)
+          utils::missing_cmd_args(FLERR, "pair_coeff sph/quintic/viscous gamma", error);
+        gamma = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+        if (gamma < 1 || gamma > 15)
+          error->all(FLERR, iarg + 1,
+                     "Pair_coeff sph/quintic/viscous: gamma must be an integer in 1..15, got {}",
+                     gamma);
+        iarg += 2;
+      } else if (strcmp(arg[iarg], "powerlaw") == 0) {
+        if (iarg + 4 > narg)
+          utils::missing_cmd_args(FLERR, "pair_coeff sph/quintic/viscous powerlaw n mu_min mu_max",
+                                  error);
+        const double n = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        const double lo = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        const double hi = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (!(n > 0.0) || !std::isfinite(n))
+          error->all(FLERR, iarg + 1,
+                     "Pair_coeff sph/quintic/viscous powerlaw: flow index n must be > 0, got {}",
+                     n);
+        if (!(lo >= 0.0))
+          error->all(FLERR, iarg + 2,
+                     "Pair_coeff sph/quintic/viscous powerlaw: mu_min must be >= 0, got {}", lo);
+        if (!(hi >= lo) || !(hi > 0.0) || !std::isfinite(hi))
+          error->all(FLERR, iarg + 3,
+                     "Pair_coeff sph/quintic/viscous powerlaw: mu_max must be finite, > 0 and "
+                     ">= mu_min = {}, got {}",
+                     lo, hi);
+        if (!(mu_one > 0.0))
+          error->all(FLERR, 4,
+                     "Pair_coeff sph/quintic/viscous powerlaw: the consistency K (the mu column) "
+                     "must be > 0, got {}",
+                     mu_one);
+        vlaw.set_power(mu_one, n, lo, hi);
+        iarg += 4;
+      } else {
+        error->all(FLERR, iarg, "Unknown pair_coeff sph/quintic/viscous keyword {}", arg[iarg]);
+      }
     }
     if (!(rho0 > 0.0))
       error->all(FLERR, 2, "Pair_coeff sph/quintic/viscous: rho0 must be > 0, got {}", rho0);
@@ -296,11 +339,7 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
     if (!(mu_one >= 0.0))
       error->all(FLERR, 4, "Pair_coeff sph/quintic/viscous: viscosity mu must be >= 0, got {}",
                  mu_one);
-    if (gamma < 1 || gamma > 15)
-      error->all(FLERR, 7,
-                 "Pair_coeff sph/quintic/viscous: gamma must be an integer in 1..15, got {}",
-                 gamma);
-    for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, mu_one, gamma);
+    for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, vlaw, gamma);
   }
 
   int count = 0;
@@ -314,10 +353,12 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (no I <= J pair)");
 }
 
-void PairSPHQuinticViscous::set_material(int i, double rho0, double c0, double mu_one, int gamma)
+void PairSPHQuinticViscous::set_material(int i, double rho0, double c0,
+                                         const SPHDEM::ViscosityLaw &vlaw, int gamma)
 {
   eos[i].set(rho0, c0, gamma);
-  mu[i] = mu_one;
+  law[i] = vlaw;
+  mu[i] = vlaw.K;
   material_set[i] = 1;
 }
 
@@ -337,13 +378,23 @@ void PairSPHQuinticViscous::init_style()
     error->all(FLERR, "Pair sph/quintic/viscous needs per-type or per-atom masses");
 
   // skip what the deck does not ask for: no strain-rate pass and no communication when mu = 0
+  // and no per-atom viscosity when every material is Newtonian
   double mumax = 0.0;
+  varmu = 0;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (material_set[i]) mumax = MAX(mumax, mu[i]);
+    if (material_set[i]) {
+      mumax = MAX(mumax, law[i].largest());
+      if (law[i].power) varmu = 1;
+    }
+  if (varmu && visc_request != VISC_FULL)
+    error->all(FLERR,
+               "Pair sph/quintic/viscous: a powerlaw material needs viscosity full (the Morris "
+               "form has no strain rate)");
   visc_mode = (mumax > 0.0) ? visc_request : VISC_NONE;
-  if (visc_mode == VISC_FULL && stab_beta > 0.0) visc_mode = VISC_FULL_STAB;
+  if (visc_mode == VISC_FULL && stab_beta > 0.0)
+    visc_mode = varmu ? VISC_FULL_STAB_PERATOM : VISC_FULL_STAB;
   ncomp = (dim == 2) ? SymTensor<2>::N : SymTensor<3>::N;
-  const bool full = (visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB);
+  const bool full = full_viscosity();
   if (iface_mode == IFACE_ONESIDED && visc_request != VISC_FULL)
     error->all(FLERR,
                "Pair sph/quintic/viscous interface onesided needs viscosity full (the Morris form "
@@ -355,7 +406,7 @@ void PairSPHQuinticViscous::init_style()
     same_visc.assign((size_t) ntp1 * ntp1, 1.0);
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = 1; j <= atom->ntypes; j++)
-        if (material_set[i] && material_set[j] && mu[i] != mu[j])
+        if (material_set[i] && material_set[j] && law[i] != law[j])
           same_visc[(size_t) i * ntp1 + j] = 0.0;
   }
   comm_forward = full ? ngrad : 0;
@@ -367,6 +418,7 @@ void PairSPHQuinticViscous::init_style()
                  bnd_group);
     bnd_groupbit = group->bitmask[igroup];
     comm_forward = MAX(comm_forward, 4);
+    if (varmu && full) comm_forward = MAX(comm_forward, ncomp + 1);
     comm_reverse =
         MAX(comm_reverse,
             bnd_linear ? SPHDEM::AdamiMovingSolid::NSUM + SPHDEM::AdamiMovingSolid::NSOLID
@@ -455,8 +507,9 @@ void PairSPHQuinticViscous::grow_peratom()
   const bool full = full_viscosity();
   const bool adami = (bnd_mode == BND_ADAMI);
   const bool linear = adami && bnd_linear;
+  const bool varvisc = full && varmu;
   const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (linear ? 4 : 0) | (dim << 3) |
-      (ngrad << 5) | (nthr_alloc << 11);
+      (ngrad << 5) | (varvisc ? 1 << 10 : 0) | (nthr_alloc << 11);
   if (atom->nmax <= nmax && layout == layout_have) return;
   nmax = atom->nmax;
   layout_have = layout;
@@ -465,9 +518,11 @@ void PairSPHQuinticViscous::grow_peratom()
   memory->destroy(sfac);
   memory->destroy(vol);
   memory->destroy(pressure);
+  memory->destroy(mueff);
   memory->destroy(veff);
   memory->destroy(bsum);
   memory->destroy(ssum);
+  if (varvisc) memory->create(mueff, nmax, "pair:mueff");
   if (full) {
     memory->create(eps, nmax, ncomp, "pair:eps");
     memory->create(gradv, nmax * nthr_alloc, ngrad, "pair:gradv");
@@ -509,6 +564,22 @@ void PairSPHQuinticViscous::compute(int eflag, int vflag)
   run_passes(atom->nlocal + atom->nghost, atom->f, atom->drho);
   if (vflag_fdotr) virial_fdotr_compute();
   finish_step();
+}
+
+double PairSPHQuinticViscous::mu_stiff_at(int i) const
+{
+  const int t = atom->type[i];
+  return mueff ? mueff[i] * law[t].tangent_factor() : mu[t];
+}
+
+void PairSPHQuinticViscous::freeze_viscosity(bool on)
+{
+  frozen = 0;
+  if (!on || !mueff) return;
+  const int nall = atom->nlocal + atom->nghost;
+  mufrozen.resize(nall);
+  for (int i = 0; i < nall; i++) mufrozen[i] = mu_stiff_at(i);
+  frozen = 1;
 }
 
 void PairSPHQuinticViscous::rates_into(double **fout, double *drhoout)
@@ -627,6 +698,28 @@ void PairSPHQuinticViscous::build_passes()
   passes.push_back({RANGE_NALL, ACC_NONE, [this](int a, int b, T) {
                       stress_range(a, b);
                     }});
+  // boundary adami with a power-law material: the boundary particles take their fluid
+  // neighbours' mu_eff (Shepard average, as their velocity and pressure), not the law at the
+  // strain rate of the extrapolated velocities (the sums reuse bsum, whose extrapolation is done)
+  if (bnd_mode == BND_ADAMI && varmu && full_viscosity()) {
+    passes.push_back({RANGE_LIST, ACC_ARRAY,
+                      [this](int a, int b, T t) {
+                        wall_visc_range(a, b, t.acc);
+                      },
+                      [this]() {
+                        comm_stage = COMM_WALLMU;
+                        if (force->newton_pair && !ordered) comm->reverse_comm(this);
+                      },
+                      nullptr, ARRAY_BSUM});
+    passes.push_back({RANGE_NLOCAL, ACC_NONE,
+                      [this](int a, int b, T) {
+                        wall_visc_set(a, b);
+                      },
+                      [this]() {
+                        comm_stage = COMM_WALLMU;
+                        comm->forward_comm(this);
+                      }});
+  }
   passes.push_back({RANGE_LIST, ACC_FORCE, [this](int a, int b, T t) {
                       eval_range(pass_evflag, sum_velocities(), a, b, t.f, t.drho);
                     }});
@@ -691,11 +784,12 @@ void PairSPHQuinticViscous::strain_rate_range(const double *const *v, int iifrom
 
 void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
 {
+  const int mumode = !mueff ? MU_TYPE : (frozen ? MU_FROZEN : MU_LAW);
   SPHDEM::dispatch(
-      [&](auto D) {
-        stress_loop<D()>(ifrom, ito);
+      [&](auto D, auto MU) {
+        stress_loop<D(), MU()>(ifrom, ito);
       },
-      Values<2, 3>{}, dim);
+      Values<2, 3>{}, dim, Values<MU_TYPE, MU_LAW, MU_FROZEN>{}, mumode);
 }
 
 void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int iifrom, int iito,
@@ -706,8 +800,8 @@ void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int 
         eval<EV(), NP(), V(), D(), DF()>(v, iifrom, iito, f, drho);
       },
       Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(),
-      Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB>{}, visc_mode, Values<2, 3>{}, dim,
-      Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0);
+      Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB, VISC_FULL_STAB_PERATOM>{},
+      visc_mode, Values<2, 3>{}, dim, Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -896,6 +990,86 @@ void PairSPHQuinticViscous::solid_loop(int iifrom, int iito, double *const S)
   }
 }
 
+/* ----------------------------------------------------------------------
+   boundary adami with a power-law material: Shepard sums sum_j W_ij mu_j, sum_j W_ij of each
+   boundary particle i over its fluid neighbours j (2 columns of B, nsum_boundary() wide), and
+   the boundary particles' mu_eff = their ratio with the stress record from it. Frozen
+   viscosities (freeze_viscosity) stay as they are.
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR>
+void PairSPHQuinticViscous::wall_visc_loop(int iifrom, int iito, double *const B)
+{
+  const int NS = nsum_boundary();
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const QuinticKernel *const K = kern.data();
+  const int bbit = bnd_groupbit;
+  const double *const mue = mueff;
+
+  const int *const ilist = lv.ilist;
+  const int *const numneigh = lv.numneigh;
+  int **const firstneigh = lv.firstneigh;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const bool ib = (mask[i] & bbit) != 0;
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const QuinticKernel *const Ki = K + (size_t) type[i] * ntp1;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool jb = (mask[j] & bbit) != 0;
+      if (ib == jb) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const QuinticKernel &k = Ki[type[j]];
+      if (rsq >= k.cutsq) continue;
+      const double W = k.W(sqrt(rsq));
+      if (ib) {
+        B[(size_t) i * NS] += W * mue[j];
+        B[(size_t) i * NS + 1] += W;
+      } else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
+        B[(size_t) j * NS] += W * mue[i];
+        B[(size_t) j * NS + 1] += W;
+      }
+    }
+  }
+}
+
+void PairSPHQuinticViscous::wall_visc_range(int iifrom, int iito, double *B)
+{
+  if (frozen) return;
+  SPHDEM::dispatch(
+      [&](auto NP) {
+        wall_visc_loop<NP()>(iifrom, iito, B);
+      },
+      Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order());
+}
+
+void PairSPHQuinticViscous::wall_visc_set(int ifrom, int ito)
+{
+  if (frozen) return;
+  const int NS = nsum_boundary();
+  const int *const mask = atom->mask;
+  const double *const rho = atom->rho;
+  const double *const B = bsum[0];
+  const int nr = ncomp + 2;
+  for (int i = ifrom; i < ito; i++) {
+    if (!(mask[i] & bnd_groupbit) || !(B[(size_t) i * NS + 1] > 0.0) || !(rho[i] > 0.0)) continue;
+    mueff[i] = B[(size_t) i * NS] / B[(size_t) i * NS + 1];
+    if (dim == 2)
+      SPHDEM::stress_over_rhosq<2>(sfac + (size_t) i * nr, pressure[i], mueff[i], eps[i], rho[i]);
+    else
+      SPHDEM::stress_over_rhosq<3>(sfac + (size_t) i * nr, pressure[i], mueff[i], eps[i], rho[i]);
+  }
+}
+
 void PairSPHQuinticViscous::boundary_comm_reverse()
 {
   comm_stage = COMM_BSUM;
@@ -1073,11 +1247,15 @@ void PairSPHQuinticViscous::strain_rate_comm()
 
 /* ----------------------------------------------------------------------
    per-atom pressure and the record the force pass reads, for atoms [ifrom, ito) (local and
-   ghost): sigma/rho^2 (ncomp values with full viscosity, else 1), 1/rho, mass
+   ghost): sigma/rho^2 (ncomp values with full viscosity, else 1), 1/rho, mass. With a power-law
+   material the viscosity of each atom comes from its own strain rate (ghosts have theirs from
+   the strain-rate pass's communication: no extra pass or communication) and is kept in mueff
 ------------------------------------------------------------------------- */
 
-template <int DIM> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
+template <int DIM, int MU> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
 {
+  double *const mue = mueff;
+  const double *const muf = mufrozen.data();
   constexpr int NC = SymTensor<DIM>::N;
   const double *const rho = atom->rho;
   const double *const rmass = pmass;    // per-atom SPH mass, or null: per-type mass
@@ -1094,12 +1272,20 @@ template <int DIM> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
     rec[nc + 1] = rmass ? rmass[i] : mass[itype];
     if (!(rho[i] > 0.0)) {    // a particle outside every SPH sum (e.g. a DEM-coupled one)
       for (int c = 0; c <= nc; c++) rec[c] = 0.0;
+      if (MU == MU_LAW) mue[i] = mu[itype];
       continue;
     }
     rec[nc] = 1.0 / rho[i];
     if (full) {
       SPHDEM::strain_from_velgrad<DIM>(eps[i], gradv[i], trace_factor);
-      SPHDEM::stress_over_rhosq<DIM>(rec, p, mu[itype], eps[i], rho[i]);
+      double mui = mu[itype];
+      if (MU == MU_LAW) {
+        mui = law[itype].mu(SPHDEM::strain_rate_invariant_sq<DIM>(eps[i]));
+        mue[i] = mui;
+      } else if (MU == MU_FROZEN) {
+        mui = muf[i];
+      }
+      SPHDEM::stress_over_rhosq<DIM>(rec, p, mui, eps[i], rho[i]);
     } else {
       rec[0] = -p / (rho[i] * rho[i]);
     }
@@ -1114,7 +1300,8 @@ template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
 void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int iito,
                                  double **const f, double *const drho)
 {
-  constexpr bool FULL = (VISC == VISC_FULL) || (VISC == VISC_FULL_STAB);
+  constexpr bool STAB = (VISC == VISC_FULL_STAB) || (VISC == VISC_FULL_STAB_PERATOM);
+  constexpr bool FULL = (VISC == VISC_FULL) || STAB;
   constexpr int NC = FULL ? SymTensor<DIM>::N : 1;
   constexpr int NR = NC + 2;    // per-atom record: sigma/rho^2 (NC), 1/rho, mass
   // flat views of the per-atom 3-vectors (one load less per access than double
@@ -1131,6 +1318,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const QuinticKernel *const K = kern.data();
   const double *const S = sfac;
   const double *const muv = mu.data();
+  const double *const mua = (VISC == VISC_FULL_STAB_PERATOM) ? stab_mu() : nullptr;
   const double *const Dd = diffc.data();
   const double *const rhov = atom->rho;    // density diffusion: the densities themselves
 
@@ -1186,11 +1374,13 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
         fx = mimj * t[0];
         fy = mimj * t[1];
         fz = (DIM == 3) ? mimj * t[2] : 0.0;
-        if (VISC == VISC_FULL_STAB) {
+        if (STAB) {
           const double vij[3] = {vijx, vijy, vijz}, xij[3] = {delx, dely, delz};
           double res[3];
           SPHDEM::velgrad_residual<DIM>(res, vij, gv + (size_t) i * gs, gv + (size_t) j * gs, xij);
-          const double fv = beta * mimj * (muv[itype] + muv[jtype]) * irhoi * Sj[NC] * dWr;
+          const double musum = (VISC == VISC_FULL_STAB_PERATOM) ? mua[i] + mua[j]
+                                                                : muv[itype] + muv[jtype];
+          const double fv = beta * mimj * musum * irhoi * Sj[NC] * dWr;
           fx += fv * res[0];
           fy += fv * res[1];
           if (DIM == 3) fz += fv * res[2];
@@ -1244,6 +1434,15 @@ int PairSPHQuinticViscous::pack_forward_comm(int n, int *list_, double *buf, int
                                              int * /*pbc*/)
 {
   int m = 0;
+  if (comm_stage == COMM_WALLMU) {
+    const int nr = ncomp + 2;
+    for (int k = 0; k < n; k++) {
+      const int j = list_[k];
+      buf[m++] = mueff[j];
+      for (int c = 0; c < ncomp; c++) buf[m++] = sfac[(size_t) j * nr + c];
+    }
+    return m;
+  }
   if (comm_stage == COMM_VEFF) {
     const double *const rho = atom->rho;
     for (int k = 0; k < n; k++) {
@@ -1265,6 +1464,14 @@ int PairSPHQuinticViscous::pack_forward_comm(int n, int *list_, double *buf, int
 void PairSPHQuinticViscous::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_WALLMU) {
+    const int nr = ncomp + 2;
+    for (int i = first; i < first + n; i++) {
+      mueff[i] = buf[m++];
+      for (int c = 0; c < ncomp; c++) sfac[(size_t) i * nr + c] = buf[m++];
+    }
+    return;
+  }
   if (comm_stage == COMM_VEFF) {
     double *const rho = atom->rho;
     for (int i = first; i < first + n; i++) {
@@ -1282,6 +1489,14 @@ void PairSPHQuinticViscous::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_WALLMU) {
+    const int NS = nsum_boundary();
+    for (int i = first; i < first + n; i++) {
+      buf[m++] = bsum[0][(size_t) i * NS];
+      buf[m++] = bsum[0][(size_t) i * NS + 1];
+    }
+    return m;
+  }
   double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
   const int nc = (comm_stage == COMM_BSUM) ? nsum_boundary() : ngrad;
   const int ns = (comm_stage == COMM_BSUM && bnd_linear) ? SPHDEM::AdamiMovingSolid::NSOLID : 0;
@@ -1295,6 +1510,14 @@ int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHQuinticViscous::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_WALLMU) {
+    const int NS = nsum_boundary();
+    for (int k = 0; k < n; k++) {
+      bsum[0][(size_t) list_[k] * NS] += buf[m++];
+      bsum[0][(size_t) list_[k] * NS + 1] += buf[m++];
+    }
+    return;
+  }
   double **a = (comm_stage == COMM_BSUM) ? bsum : gradv;
   const int nc = (comm_stage == COMM_BSUM) ? nsum_boundary() : ngrad;
   const int ns = (comm_stage == COMM_BSUM && bnd_linear) ? SPHDEM::AdamiMovingSolid::NSOLID : 0;
@@ -1318,6 +1541,9 @@ void PairSPHQuinticViscous::write_restart(FILE *fp)
       fwrite(&eos[i].c0, sizeof(double), 1, fp);
       fwrite(&mu[i], sizeof(double), 1, fp);
       fwrite(&eos[i].gamma, sizeof(int), 1, fp);
+      const double lawv[3] = {law[i].n, law[i].mumin, law[i].mumax};
+      fwrite(&law[i].power, sizeof(int), 1, fp);
+      fwrite(lawv, sizeof(double), 3, fp);
     }
   }
   for (int i = 1; i <= atom->ntypes; i++)
@@ -1333,18 +1559,26 @@ void PairSPHQuinticViscous::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
-    int flag = 0, gamma = 7;
-    double buf[3] = {0.0, 0.0, 0.0};
+    int flag = 0, ivals[2] = {7, 0};
+    double buf[3] = {0.0, 0.0, 0.0}, lawv[3] = {1.0, 0.0, 0.0};
     if (me == 0) utils::sfread(FLERR, &flag, sizeof(int), 1, fp, nullptr, error);
     MPI_Bcast(&flag, 1, MPI_INT, 0, world);
     if (flag) {
       if (me == 0) {
         utils::sfread(FLERR, buf, sizeof(double), 3, fp, nullptr, error);
-        utils::sfread(FLERR, &gamma, sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &ivals[0], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &ivals[1], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, lawv, sizeof(double), 3, fp, nullptr, error);
       }
       MPI_Bcast(buf, 3, MPI_DOUBLE, 0, world);
-      MPI_Bcast(&gamma, 1, MPI_INT, 0, world);
-      set_material(i, buf[0], buf[1], buf[2], gamma);
+      MPI_Bcast(ivals, 2, MPI_INT, 0, world);
+      MPI_Bcast(lawv, 3, MPI_DOUBLE, 0, world);
+      SPHDEM::ViscosityLaw vlaw;
+      if (ivals[1])
+        vlaw.set_power(buf[2], lawv[0], lawv[1], lawv[2]);
+      else
+        vlaw.set_newtonian(buf[2]);
+      set_material(i, buf[0], buf[1], vlaw, ivals[0]);
     }
   }
   for (int i = 1; i <= atom->ntypes; i++)
@@ -1420,15 +1654,20 @@ void *PairSPHQuinticViscous::extract(const char *str, int &dimension)
   return nullptr;
 }
 
-// for fix pair: 'pressure' (vector) and 'strain_rate' (ncomp columns, Voigt order)
+// for fix pair: 'pressure' (vector), 'strain_rate' (ncomp columns, Voigt order) and, with a
+// power-law material, 'viscosity' (mu_eff, vector)
 void *PairSPHQuinticViscous::extract_peratom(const char *str, int &ncol)
 {
   if (strcmp(str, "pressure") == 0) {
     ncol = 0;
     return (void *) pressure;
   }
+  if (strcmp(str, "viscosity") == 0) {
+    ncol = 0;
+    return (void *) mueff;
+  }
   if (strcmp(str, "strain_rate") == 0) {
-    if (visc_mode != VISC_FULL && visc_mode != VISC_FULL_STAB) return nullptr;
+    if (!full_viscosity()) return nullptr;
     ncol = ncomp;
     return (void *) eps;
   }
@@ -1441,7 +1680,7 @@ double PairSPHQuinticViscous::memory_usage()
   // boundary sums with boundary adami (accumulators once per thread)
   const bool full = (layout_have & 1) != 0;
   const bool adami = (layout_have & 2) != 0;
-  double per_atom = 1.0 + (full ? ncomp : 1) + 2;
+  double per_atom = 1.0 + (full ? ncomp : 1) + 2 + ((layout_have & (1 << 10)) ? 1 : 0);
   if (full) per_atom += ncomp + 1 + (double) ngrad * nthr_alloc;
   if (adami) per_atom += 3 + (double) nsum_boundary() * nthr_alloc;
   if (layout_have & 4) per_atom += (double) SPHDEM::AdamiMovingSolid::NSOLID * nthr_alloc;

@@ -18,6 +18,7 @@ PairStyle(sph/quintic/viscous,PairSPHQuinticViscous);
 #include "physics/sphdem_boundary_repulsion.h"
 #include "physics/sphdem_eos_tait.h"
 #include "physics/sphdem_kernel_quintic.h"
+#include "physics/sphdem_viscosity.h"
 
 #include <string>
 #include <vector>
@@ -26,7 +27,14 @@ namespace LAMMPS_NS {
 
 class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
  public:
-  enum { VISC_NONE = 0, VISC_FULL = 1, VISC_MORRIS = 2, VISC_FULL_STAB = 3 };
+  // VISC_FULL_STAB_PERATOM: the stabiliser with per-atom viscosities (a power-law material)
+  enum {
+    VISC_NONE = 0,
+    VISC_FULL = 1,
+    VISC_MORRIS = 2,
+    VISC_FULL_STAB = 3,
+    VISC_FULL_STAB_PERATOM = 4
+  };
   static constexpr double STAB_DEFAULT = 1.0;
   enum { BND_PAPER = 0, BND_ADAMI = 1 };
   enum { IFACE_PLAIN = 0, IFACE_ONESIDED = 1 };
@@ -56,6 +64,16 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   int viscosity_mode() const { return visc_mode; }
   const SPHDEM::TaitEOS &eos_of(int itype) const { return eos[itype]; }
   double mu_of(int itype) const { return mu[itype]; }
+  const SPHDEM::ViscosityLaw &law_of(int itype) const { return law[itype]; }
+  // the stiffest viscous response of atom i (local or ghost) at the last compute(): mu of its
+  // type, or max(1, n) mu_eff of a power-law material (physics/sphdem_viscosity.h)
+  double mu_stiff_at(int i) const;
+  // some material has a power law: per-atom viscosities (mu_eff, 'viscosity' of fix pair)
+  bool variable_viscosity() const { return varmu != 0; }
+  // hold every power-law particle at its stiffest viscosity of the last compute() (on), or let
+  // the law follow the strain rate again (off): the linearised viscous operator of fix
+  // sph/predcorr limits derived is then the Picard (frozen-viscosity) one, scaled to the tangent
+  void freeze_viscosity(bool on);
   double h_of(int itype, int jtype) const { return hcoeff[itype][jtype]; }
   // type itype has an SPH material line (rho0, c0 > 0, mu, h): fluid or a virtual DEM type
   bool has_material(int itype) const { return material_set[itype] != 0; }
@@ -95,8 +113,10 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
 
   // per type (1..ntypes)
   std::vector<SPHDEM::TaitEOS> eos;
-  std::vector<double> mu;
+  std::vector<double> mu;    // law[i].K: the Newtonian viscosity, or the power law's K
+  std::vector<SPHDEM::ViscosityLaw> law;
   std::vector<int> material_set;
+  int varmu;    // some material has a power law (init_style)
   // per type pair
   double **hcoeff;
   std::vector<SPHDEM::QuinticKernel> kern;    // (ntypes+1)^2, row-major
@@ -108,9 +128,14 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   double *sfac;        // per atom: sigma/rho^2 (ncomp values (FULL) or 1), 1/rho, mass
   double *vol;         // per atom m/rho (FULL)
   double *pressure;    // p, for output
-  double **veff;       // velocity seen by the SPH sums (BND_ADAMI: extrapolated on walls)
-  double **bsum;       // Shepard sums of boundary particles (BND_ADAMI)
-  double **ssum;       // least-squares sums of the solid's velocity field (motion linear)
+  double *mueff;       // per atom mu_eff (a power-law material in the run), else null
+  // freeze_viscosity(on): mu_stiff_at() of every local and ghost atom, which the stress and
+  // the stabiliser then use
+  std::vector<double> mufrozen;
+  int frozen;
+  double **veff;    // velocity seen by the SPH sums (BND_ADAMI: extrapolated on walls)
+  double **bsum;    // Shepard sums of boundary particles (BND_ADAMI)
+  double **ssum;    // least-squares sums of the solid's velocity field (motion linear)
   int ncomp, ngrad;
   double stab_beta;    // weight of the full-tensor stabiliser (stabilize keyword)
   // interface keyword: IFACE_ONESIDED sums the velocity gradient over neighbours of the same
@@ -153,7 +178,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
 
   void allocate();
   void grow_peratom();
-  void set_material(int, double, double, double, int);
+  void set_material(int, double, double, const SPHDEM::ViscosityLaw &, int);
 
   // The step as a list of passes (sphdem_passes.h), built once the options are known
   // (init_style): compute() runs it here, the threaded executor of the OpenMP variants
@@ -177,6 +202,8 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   void boundary_range(int iifrom, int iito, double *B);
   void solid_range(int iifrom, int iito, double *S);
   void boundary_extrapolate(int ifrom, int ito);
+  void wall_visc_range(int iifrom, int iito, double *B);
+  void wall_visc_set(int ifrom, int ito);
   void strain_rate_range(const double *const *v, int iifrom, int iito, double *G);
   void stress_range(int ifrom, int ito);
   void eval_range(int evflag_, const double *const *v, int iifrom, int iito, double **f,
@@ -190,15 +217,25 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   void strain_rate_comm();
   // the velocities the sums see: the atoms' own, or with extrapolated wall velocities
   const double *const *sum_velocities() const;
-  bool full_viscosity() const { return visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB; }
+  bool full_viscosity() const
+  {
+    return visc_mode == VISC_FULL || visc_mode == VISC_FULL_STAB ||
+        visc_mode == VISC_FULL_STAB_PERATOM;
+  }
 
   template <int EVFLAG, int NEWTON_PAIR> void repulsion_loop(int, int, double **);
   template <int NEWTON_PAIR, int LINEAR> void boundary_loop(int, int, double *);
   template <int NEWTON_PAIR> void solid_loop(int, int, double *);
+  template <int NEWTON_PAIR> void wall_visc_loop(int, int, double *);
   template <int NEWTON_PAIR, int DIM, int ONESIDED>
   void strain_rate_loop(const double *const *, int, int, double *);
   template <int DIM> void renormalise_interface();
-  template <int DIM> void stress_loop(int, int);
+  // MU: MU_TYPE (the type's mu), MU_LAW (mu_eff from the strain rate, stored in mueff),
+  // MU_FROZEN (mufrozen)
+  enum { MU_TYPE = 0, MU_LAW = 1, MU_FROZEN = 2 };
+  template <int DIM, int MU> void stress_loop(int, int);
+  // the per-atom viscosities the stabiliser reads with VISC_FULL_STAB_PERATOM
+  const double *stab_mu() const { return frozen ? mufrozen.data() : mueff; }
   template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
   void eval(const double *const *, int, int, double **, double *);
 };
