@@ -119,6 +119,7 @@ function(sphdem_deck_test)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/decks.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/rheology.cmake)
 
 # --- LAMMPS's Python module with the SPHDEM styles --------------------------------------------
 add_test(NAME python.module COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py)

@@ -1,0 +1,42 @@
+# Power-law viscosity (issue 19), label rheology. Targets of the issue: the steady power-law
+# Poiseuille profile within 1% at N = 40 for n = 0.5 and n = 3 (examples/rheology, against the
+# exact solution of the bounded law), and the pure-shear deck recovering n within 3% and K within
+# 5%. Measured (README there): n = 3 0.74% (N = 20), 0.23% (N = 40); n = 0.5 0.85%, 0.34%.
+set(_ex ${CMAKE_SOURCE_DIR}/examples)
+foreach(n 3 0.5)
+  # n < 1 runs at twice the step, checked against the derived limit at rest (every particle at
+  # mu_max, the stiffest state of that run)
+  if(n STREQUAL "0.5")
+    set(_dtfac 2)
+  else()
+    set(_dtfac 1)
+  endif()
+  sphdem_deck_test(NAME powerlaw_poiseuille_n${n}_N20 DIR examples/rheology
+    INPUT in.powerlaw_poiseuille VARS n ${n} N 20 dtfac ${_dtfac} NPS 1 2 COMPARE final.dump
+    CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_powerlaw.py profile.dat --n ${n} --tol 0.01
+          --steady 2e-4
+    LABELS rheology)
+  sphdem_deck_test(NAME powerlaw_poiseuille_n${n}_N40 DIR examples/rheology
+    INPUT in.powerlaw_poiseuille VARS n ${n} N 40 dtfac ${_dtfac} NPS 1
+    CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_powerlaw.py profile.dat --n ${n} --tol 0.01
+          --steady 2e-4
+    LABELS rheology)
+  # the order between N = 20 and 40 (measured 1.7 and 1.3: the first fluid row's strain rate
+  # at the wall, first order, with a second-order bulk)
+  add_test(NAME deck.powerlaw_poiseuille_n${n}.order
+    COMMAND ${SPHDEM_PYTHON} ${_ex}/rheology/check_powerlaw.py
+            ${CMAKE_BINARY_DIR}/decks/powerlaw_poiseuille_n${n}_N40_np1/profile.dat --n ${n}
+            --coarse ${CMAKE_BINARY_DIR}/decks/powerlaw_poiseuille_n${n}_N20_np1/profile.dat 20
+            --min-order 1.0)
+  set_tests_properties(deck.powerlaw_poiseuille_n${n}.order PROPERTIES LABELS "deck;rheology"
+    FIXTURES_REQUIRED "powerlaw_poiseuille_n${n}_N20_np1;powerlaw_poiseuille_n${n}_N40_np1")
+endforeach()
+
+# The flagship pure-shear deck with a power-law fluid of stress exponent 3 (n = 1/3), three
+# differential stresses (rates over a factor 64) at N = 20: n and K from the walls
+add_test(NAME deck.rheology.powerlaw_shear
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/rheology/powerlaw_shear.py --n 0.3333333333333333 --K 85.5
+          --N 20 --jobs 2 --lmp ${CMAKE_BINARY_DIR}/lmp
+          --out ${CMAKE_BINARY_DIR}/decks/powerlaw_shear --check)
+set_tests_properties(deck.rheology.powerlaw_shear PROPERTIES LABELS "deck;coupled;rheology"
+  ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
