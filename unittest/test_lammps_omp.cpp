@@ -341,3 +341,25 @@ TEST(OMP, CoupledDEMTypeAndBreaks)
     EXPECT_EQ(bser, bthr) << newton;
   }
 }
+
+// a power-law fluid (issue 19) with adami walls: mu_eff in the stress pass and the boundary
+// particles' Shepard viscosity pass with its two communications; threads against serial, newton
+// on against off, 2D and 3D, and the law acts (the Newtonian scene ends elsewhere)
+TEST(OMP, PowerLawAdamiWalls)
+{
+  const std::vector<std::string> law = {
+      fmt::format("pair_coeff * * 1000.0 1.0 2.0e-3 {} powerlaw 0.5 1.0e-4 2.0e-2", DX)};
+  const std::string kw = "viscosity full boundary adami wall gravity 50.0 0 0";
+  const State ref = run(Opts{kw, "on", 2, false}, false, law);
+  expect_same(ref, run(Opts{kw, "on", 2, false}, true, law), TOL);
+  expect_same(ref, run(Opts{kw, "off", 2, false}, false, law), TOL);
+  expect_same(ref, run(Opts{kw, "off", 2, false}, true, law), TOL);
+  const State ref3 = run(Opts{kw, "on", 3, false}, false, law);
+  expect_same(ref3, run(Opts{kw, "on", 3, false}, true, law), TOL);
+  expect_same(ref3, run(Opts{kw, "off", 3, false}, false, law), TOL);
+  const State newt = run(Opts{kw, "on", 2, false}, false);
+  double dv = 0.0;
+  for (const auto &p : ref.a)
+    for (int k = 3; k < 6; k++) dv = std::max(dv, std::fabs(p.second[k] - newt.a.at(p.first)[k]));
+  EXPECT_GT(dv, 1.0e-8);
+}
