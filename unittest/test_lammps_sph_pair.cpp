@@ -651,3 +651,51 @@ TEST(SPHGuard, CatchesAnUnstableRunAndPassesAStableOne)
   cmds.push_back("run 0 post no");
   EXPECT_NE(error_of(cmds).find("region nothere does not exist"), std::string::npos);
 }
+
+// fix deform remap v adds the box's velocity to an atom that crosses a periodic boundary between
+// the predictor and the corrector: the corrector must keep it. A viscous fluid in periodic simple
+// shear (fix deform xy erate, remap v) that also translates uniformly across the shear planes
+// feels no force (a uniform velocity gradient), so each atom keeps its velocity except for the
+// remap: v_x + gdot Ly iy (iy its image count in y) stays the initial v_x. Without the fix's
+// correction an atom that crossed came back with the velocity of the side it left (an error of
+// gdot Ly)
+TEST(SPHPredCorr, DeformRemapVelocityKeptAcrossBoundaries)
+{
+  const double gdot = 1.0, L = 16e-3, u = 0.01;
+  Lammps lmp;
+  lmp.cmds({"units si",
+            "dimension 2",
+            "atom_style sph",
+            "atom_modify map array",
+            "boundary p p p",
+            "comm_modify vel yes",
+            "neighbor 3.0e-4 bin",
+            fmt::format("region box prism 0 {} 0 {} -5e-4 5e-4 0 0 0", L, L),
+            "create_box 1 box",
+            "lattice sq 1e-3 origin 0.5 0.5 0",
+            "create_atoms 1 box",
+            "mass 1 1e-3",
+            "set group all sph/rho 1000.0",
+            "pair_style sph/quintic/viscous",
+            "pair_coeff 1 1 1000.0 10.0 1.0 1e-3",
+            fmt::format("variable vx atom {}*(y-{})", gdot, 0.5 * L),
+            fmt::format("velocity all set v_vx {} 0.0 units box", u),
+            "fix int all sph/predcorr check none",
+            fmt::format("fix def all deform 1 xy erate {} remap v", gdot),
+            "timestep 5.0e-5"});
+  auto *atom = lmp.atom();
+  std::vector<double> v0(atom->natoms + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) v0[atom->tag[i]] = atom->v[i][0];
+  lmp.cmd("run 2000 post no");
+  double worst = 0.0, worsty = 0.0;
+  int crossed = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int iy = (int) ((atom->image[i] >> IMGBITS) & IMGMASK) - IMGMAX;
+    if (iy != 0) crossed++;
+    worst = std::max(worst, std::fabs(atom->v[i][0] + gdot * L * iy - v0[atom->tag[i]]));
+    worsty = std::max(worsty, std::fabs(atom->v[i][1] - u));
+  }
+  EXPECT_GT(crossed, 10) << "atoms that crossed a periodic boundary in y";
+  EXPECT_LT(worst, 1e-6 * gdot * L) << "largest change of v_x besides the remap";
+  EXPECT_LT(worsty, 1e-6 * u);
+}
