@@ -267,3 +267,58 @@ TEST(Rheology, BadInputGivesClearErrors)
   deck.push_back("run 1 post no");
   EXPECT_NE(error_of(deck).find("Fix pair cannot extract property viscosity"), std::string::npos);
 }
+
+// artificial_stress eps dp (Monaghan 2000): one particle displaced from its lattice site in a fluid
+// under uniform tension is pulled further (the tensile instability) without the term, pushed back
+// with it; under compression the term is off (bitwise the same force); eps 0 is the paper's form
+// bitwise; momentum is conserved
+TEST(Rheology, ArtificialStressActsInTensionOnly)
+{
+  auto force_on_displaced = [](double rho, const std::string &kw) {
+    Lammps L;
+    auto deck = lattice(10, "sph/quintic/viscous " + kw, 1e-3, "");
+    deck.insert(deck.begin() + 4, "atom_modify map array");
+    L.cmds(deck);
+    L.cmd(fmt::format("set group all sph/rho {}", rho));
+    L.cmd("group one id 45");
+    L.cmd("displace_atoms one move 5e-5 0 0 units box");
+    L.cmd("run 0 post no");
+    double px = 0.0, py = 0.0;
+    for (int i = 0; i < L.atom()->nlocal; i++) {
+      px += L.atom()->f[i][0];
+      py += L.atom()->f[i][1];
+    }
+    const int i = L.atom()->map(45);
+    return std::vector<double>{L.atom()->f[i][0], px, py};
+  };
+  const auto tens0 = force_on_displaced(990.0, "");
+  const auto tens = force_on_displaced(990.0, "artificial_stress 0.2 1e-3");
+  const auto comp0 = force_on_displaced(1010.0, "");
+  const auto comp = force_on_displaced(1010.0, "artificial_stress 0.2 1e-3");
+  const auto off = force_on_displaced(990.0, "artificial_stress 0 1e-3");
+  EXPECT_GT(tens0[0], 0.0) << "tension pulls the displaced particle further";
+  EXPECT_LT(tens[0], 0.0) << "the artificial stress pushes it back";
+  EXPECT_LT(comp0[0], 0.0) << "compression pushes it back";
+  EXPECT_EQ(comp[0], comp0[0]) << "no term under compression";
+  EXPECT_EQ(off[0], tens0[0]) << "eps 0 is the paper's form";
+  const double fscale = std::fabs(tens0[0]);
+  EXPECT_NEAR(tens[1], 0.0, 1e-12 * fscale) << "momentum";
+  EXPECT_NEAR(tens[2], 0.0, 1e-12 * fscale) << "momentum";
+}
+
+TEST(Rheology, ArtificialStressBadInput)
+{
+  struct Bad {
+    const char *kw, *expect;
+  };
+  for (const Bad &c :
+       {Bad{"artificial_stress -0.1 1e-3", "artificial_stress eps must be >= 0"},
+        Bad{"artificial_stress 0.2 0", "the particle spacing dp must be > 0"},
+        Bad{"artificial_stress 0.2", "Illegal pair_style sph/quintic/viscous artificial_stress"},
+        Bad{"artificial_stress 0.2 3.5e-3", "is outside the kernel support 3 h = 0.003"}}) {
+    auto deck = lattice(4, std::string("sph/quintic/viscous ") + c.kw, 1.0, "");
+    deck.push_back("run 0 post no");
+    const std::string err = error_of(deck);
+    EXPECT_NE(err.find(c.expect), std::string::npos) << c.kw << ": got '" << err << "'";
+  }
+}

@@ -56,6 +56,8 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
+  diff_delta = art_eps = art_dp = 0.0;
+  rart = nullptr;
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -78,6 +80,7 @@ PairSPHQuinticViscous::~PairSPHQuinticViscous()
   memory->destroy(vol);
   memory->destroy(pressure);
   memory->destroy(mueff);
+  memory->destroy(rart);
   memory->destroy(veff);
   memory->destroy(bsum);
   memory->destroy(ssum);
@@ -108,6 +111,7 @@ void PairSPHQuinticViscous::allocate()
   material_set.assign(n, 0);
   kern.assign((size_t) n * n, QuinticKernel());
   diffc.assign((size_t) n * n, 0.0);
+  wdpinv.assign((size_t) n * n, 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -136,6 +140,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   stab_beta = STAB_DEFAULT;
   iface_mode = IFACE_PLAIN;
   diff_delta = 0.0;
+  art_eps = art_dp = 0.0;
   rep_group.clear();
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
@@ -231,6 +236,22 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
                    "Pair_style sph/quintic/viscous density_diffusion delta must be >= 0, got {}",
                    diff_delta);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "artificial_stress") == 0) {
+      if (iarg + 3 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous artificial_stress eps dp",
+                                error);
+      art_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      art_dp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(art_eps >= 0.0))
+        error->all(FLERR, iarg + 1,
+                   "Pair_style sph/quintic/viscous artificial_stress eps must be >= 0, got {}",
+                   art_eps);
+      if (!(art_dp > 0.0))
+        error->all(FLERR, iarg + 2,
+                   "Pair_style sph/quintic/viscous artificial_stress: the particle spacing dp "
+                   "must be > 0, got {}",
+                   art_dp);
+      iarg += 3;
     } else if (strcmp(arg[iarg], "repulsion") == 0) {
       if (iarg + 4 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous repulsion group-ID D r0",
@@ -485,6 +506,17 @@ double PairSPHQuinticViscous::init_one(int i, int j)
   diffc[(size_t) i * n + j] = diffc[(size_t) j * n + i] =
       2.0 * diff_delta * hcoeff[i][j] * 0.5 * (eos[i].c0 + eos[j].c0);
   const double cut = kern[(size_t) i * n + j].cut;
+  wdpinv[(size_t) i * n + j] = wdpinv[(size_t) j * n + i] = 0.0;
+  if (art_eps > 0.0) {
+    const double wdp = kern[(size_t) i * n + j].W(art_dp);
+    if (!(wdp > 0.0))
+      error->all(FLERR, Error::NOLASTLINE,
+                 "Pair sph/quintic/viscous artificial_stress: the spacing dp {:.4g} is outside "
+                 "the kernel support 3 h = {:.4g} of type pair {} {}; dp is the initial particle "
+                 "spacing, about h",
+                 art_dp, cut, i, j);
+    wdpinv[(size_t) i * n + j] = wdpinv[(size_t) j * n + i] = 1.0 / wdp;
+  }
   // a support longer than a periodic box edge makes every particle interact with its own images
   // (and LAMMPS would build ghosts for every image: an h of metres in a millimetre box does not
   // end): stop, and name the cause
@@ -508,8 +540,9 @@ void PairSPHQuinticViscous::grow_peratom()
   const bool adami = (bnd_mode == BND_ADAMI);
   const bool linear = adami && bnd_linear;
   const bool varvisc = full && varmu;
+  const bool art = art_eps > 0.0;
   const int layout = (full ? 1 : 0) | (adami ? 2 : 0) | (linear ? 4 : 0) | (dim << 3) |
-      (ngrad << 5) | (varvisc ? 1 << 10 : 0) | (nthr_alloc << 11);
+      (ngrad << 5) | (varvisc ? 1 << 10 : 0) | (art ? 1 << 11 : 0) | (nthr_alloc << 12);
   if (atom->nmax <= nmax && layout == layout_have) return;
   nmax = atom->nmax;
   layout_have = layout;
@@ -519,10 +552,12 @@ void PairSPHQuinticViscous::grow_peratom()
   memory->destroy(vol);
   memory->destroy(pressure);
   memory->destroy(mueff);
+  memory->destroy(rart);
   memory->destroy(veff);
   memory->destroy(bsum);
   memory->destroy(ssum);
   if (varvisc) memory->create(mueff, nmax, "pair:mueff");
+  if (art) memory->create(rart, nmax, "pair:rart");
   if (full) {
     memory->create(eps, nmax, ncomp, "pair:eps");
     memory->create(gradv, nmax * nthr_alloc, ngrad, "pair:gradv");
@@ -786,22 +821,24 @@ void PairSPHQuinticViscous::stress_range(int ifrom, int ito)
 {
   const int mumode = !mueff ? MU_TYPE : (frozen ? MU_FROZEN : MU_LAW);
   SPHDEM::dispatch(
-      [&](auto D, auto MU) {
-        stress_loop<D(), MU()>(ifrom, ito);
+      [&](auto D, auto MU, auto ART) {
+        stress_loop<D(), MU(), ART()>(ifrom, ito);
       },
-      Values<2, 3>{}, dim, Values<MU_TYPE, MU_LAW, MU_FROZEN>{}, mumode);
+      Values<2, 3>{}, dim, Values<MU_TYPE, MU_LAW, MU_FROZEN>{}, mumode, Values<0, 1>{},
+      rart ? 1 : 0);
 }
 
 void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int iifrom, int iito,
                                        double **f, double *drho)
 {
   SPHDEM::dispatch(
-      [&](auto EV, auto NP, auto V, auto D, auto DF) {
-        eval<EV(), NP(), V(), D(), DF()>(v, iifrom, iito, f, drho);
+      [&](auto EV, auto NP, auto V, auto D, auto DF, auto AS) {
+        eval<EV(), NP(), V(), D(), DF(), AS()>(v, iifrom, iito, f, drho);
       },
       Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(),
       Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB, VISC_FULL_STAB_PERATOM>{},
-      visc_mode, Values<2, 3>{}, dim, Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0);
+      visc_mode, Values<2, 3>{}, dim, Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0, Values<0, 1>{},
+      rart ? 1 : 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -1252,8 +1289,10 @@ void PairSPHQuinticViscous::strain_rate_comm()
    the strain-rate pass's communication: no extra pass or communication) and is kept in mueff
 ------------------------------------------------------------------------- */
 
-template <int DIM, int MU> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
+template <int DIM, int MU, int ART> void PairSPHQuinticViscous::stress_loop(int ifrom, int ito)
 {
+  double *const ra = rart;
+  const double aeps = art_eps;
   double *const mue = mueff;
   const double *const muf = mufrozen.data();
   constexpr int NC = SymTensor<DIM>::N;
@@ -1273,9 +1312,11 @@ template <int DIM, int MU> void PairSPHQuinticViscous::stress_loop(int ifrom, in
     if (!(rho[i] > 0.0)) {    // a particle outside every SPH sum (e.g. a DEM-coupled one)
       for (int c = 0; c <= nc; c++) rec[c] = 0.0;
       if (MU == MU_LAW) mue[i] = mu[itype];
+      if (ART) ra[i] = 0.0;
       continue;
     }
     rec[nc] = 1.0 / rho[i];
+    if (ART) ra[i] = SPHDEM::artificial_pressure(aeps, p, rho[i]);
     if (full) {
       SPHDEM::strain_from_velgrad<DIM>(eps[i], gradv[i], trace_factor);
       double mui = mu[itype];
@@ -1296,7 +1337,7 @@ template <int DIM, int MU> void PairSPHQuinticViscous::stress_loop(int ifrom, in
    pass 2: momentum (eq. 5) and continuity (eq. 7)
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
+template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF, int ART>
 void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int iito,
                                  double **const f, double *const drho)
 {
@@ -1321,6 +1362,8 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const double *const mua = (VISC == VISC_FULL_STAB_PERATOM) ? stab_mu() : nullptr;
   const double *const Dd = diffc.data();
   const double *const rhov = atom->rho;    // density diffusion: the densities themselves
+  const double *const ra = rart;           // artificial stress: R of each atom
+  const double *const wdi = wdpinv.data();
 
   const int *const ilist = lv.ilist;
   const int *const numneigh = lv.numneigh;
@@ -1335,6 +1378,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
     const double irhoi = Si[NC], mi = Si[NC + 1];
     const QuinticKernel *const Ki = K + (size_t) itype * ntp1;
     const double *const Ddi = Dd + (size_t) itype * ntp1;
+    const double *const wdii = wdi + (size_t) itype * ntp1;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
     // with full viscosity the strain-rate pass left the pairs inside the cutoff and their kernel
     // gradients (pair_j, pair_w); otherwise the neighbour list and the kernel here
@@ -1398,6 +1442,19 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
         }
       }
 
+      if (ART) {
+        // Monaghan's repulsion of particles in tension (sphdem_sph_stress.h); W at the pair's
+        // distance, with one more kernel evaluation per pair
+        const double Rsum = ra[i] + ra[j];
+        if (Rsum > 0.0) {
+          const double rsq = delx * delx + dely * dely + delz * delz;
+          const double W = Ki[jtype].W(sqrt(rsq));
+          const double fa = -mimj * Rsum * SPHDEM::artificial_factor(W, wdii[jtype]);
+          fx += fa * gx;
+          fy += fa * gy;
+          if (DIM == 3) fz += fa * gz;
+        }
+      }
       fxi += fx;
       fyi += fy;
       fzi += fz;
@@ -1600,10 +1657,10 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
     fwrite(str.c_str(), sizeof(char), n, fp);
   };
   const int ivals[4] = {visc_request, bnd_mode, iface_mode, bnd_linear};
-  const double dvals[8] = {trace_factor, gvec[0],     gvec[1],      gvec[2],
-                           stab_beta,    repulsion.D, repulsion.r0, diff_delta};
+  const double dvals[10] = {trace_factor, gvec[0],      gvec[1],    gvec[2], stab_beta,
+                            repulsion.D,  repulsion.r0, diff_delta, art_eps, art_dp};
   fwrite(ivals, sizeof(int), 4, fp);
-  fwrite(dvals, sizeof(double), 8, fp);
+  fwrite(dvals, sizeof(double), 10, fp);
   write_string(bnd_group);
   write_string(rep_group);
 }
@@ -1621,13 +1678,13 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
     return std::string(buf.data());
   };
   int ivals[4] = {0, 0, 0, 0};
-  double dvals[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double dvals[10] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
     utils::sfread(FLERR, ivals, sizeof(int), 4, fp, nullptr, error);
-    utils::sfread(FLERR, dvals, sizeof(double), 8, fp, nullptr, error);
+    utils::sfread(FLERR, dvals, sizeof(double), 10, fp, nullptr, error);
   }
   MPI_Bcast(ivals, 4, MPI_INT, 0, world);
-  MPI_Bcast(dvals, 8, MPI_DOUBLE, 0, world);
+  MPI_Bcast(dvals, 10, MPI_DOUBLE, 0, world);
   visc_request = ivals[0];
   bnd_mode = ivals[1];
   iface_mode = ivals[2];
@@ -1639,6 +1696,8 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
   stab_beta = dvals[4];
   repulsion.set(dvals[5], dvals[6]);
   diff_delta = dvals[7];
+  art_eps = dvals[8];
+  art_dp = dvals[9];
   bnd_group = read_string();
   rep_group = read_string();
 }
@@ -1680,7 +1739,8 @@ double PairSPHQuinticViscous::memory_usage()
   // boundary sums with boundary adami (accumulators once per thread)
   const bool full = (layout_have & 1) != 0;
   const bool adami = (layout_have & 2) != 0;
-  double per_atom = 1.0 + (full ? ncomp : 1) + 2 + ((layout_have & (1 << 10)) ? 1 : 0);
+  double per_atom = 1.0 + (full ? ncomp : 1) + 2 + ((layout_have & (1 << 10)) ? 1 : 0) +
+      ((layout_have & (1 << 11)) ? 1 : 0);
   if (full) per_atom += ncomp + 1 + (double) ngrad * nthr_alloc;
   if (adami) per_atom += 3 + (double) nsum_boundary() * nthr_alloc;
   if (layout_have & 4) per_atom += (double) SPHDEM::AdamiMovingSolid::NSOLID * nthr_alloc;

@@ -147,6 +147,12 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   // its per type pair coefficient D = 2 delta h_ij (c0_i + c0_j)/2, (ntypes+1)^2
   double diff_delta;
   std::vector<double> diffc;
+  // artificial_stress keyword: Monaghan's eps and the particle spacing dp (eps 0: off, the
+  // paper's form), 1/W(dp) per type pair, (ntypes+1)^2, and the per-atom R = eps |p|/rho^2 of
+  // the particles in tension (local and ghost; null when off)
+  double art_eps, art_dp;
+  std::vector<double> wdpinv;
+  double *rart;
   int comm_stage;     // which array pack_*_comm moves
   int layout_have;    // which per-atom arrays grow_peratom() made (options, threads)
 
@@ -233,10 +239,10 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   // MU: MU_TYPE (the type's mu), MU_LAW (mu_eff from the strain rate, stored in mueff),
   // MU_FROZEN (mufrozen)
   enum { MU_TYPE = 0, MU_LAW = 1, MU_FROZEN = 2 };
-  template <int DIM, int MU> void stress_loop(int, int);
+  template <int DIM, int MU, int ART> void stress_loop(int, int);
   // the per-atom viscosities the stabiliser reads with VISC_FULL_STAB_PERATOM
   const double *stab_mu() const { return frozen ? mufrozen.data() : mueff; }
-  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF>
+  template <int EVFLAG, int NEWTON_PAIR, int VISC, int DIM, int DIFF, int ART>
   void eval(const double *const *, int, int, double **, double *);
 };
 

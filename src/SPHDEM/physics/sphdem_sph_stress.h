@@ -182,6 +182,40 @@ inline double density_diffusion_pair(double D, double rho_i, double rho_j, doubl
   return -D * (rho_j - rho_i) * dW_over_r;    // times V_j for i; the opposite times V_i for j
 }
 
+/* ----------------------------------------------------------------------
+   Artificial pressure against the tensile instability (Monaghan 2000, J. Comput. Phys. 159,
+   290; Gray, Monaghan & Swift 2001, Comput. Methods Appl. Mech. Engrg. 190, 6641, their eq. for
+   a fluid with an isotropic stress; an SPHDEM extension, pair_style keyword artificial_stress
+   eps dp, off in the paper's form, which KAU13 and MODEL.md sec. 1 leave to the user). Under
+   negative pressure the SPH pressure force between two particles pulls them together, and
+   where the kernel's second derivative is positive at the neighbour distance a small
+   displacement grows: particles clump in pairs and strings (Swegle et al. 1995). The momentum
+   equation gets the pairwise repulsion
+
+     dv_i/dt |art = - sum_j m_j (R_i + R_j) f_ij^4 grad_i W_ij,   f_ij = W(r_ij) / W(dp)
+
+     R_i = eps |p_i| / rho_i^2  where p_i < 0,  0 otherwise            (Pa m^6/kg^2)
+
+   with dp the initial particle spacing (m) and eps about 0.2-0.3 (Monaghan). It acts only
+   where a particle is in tension, grows steeply (f^4) as two particles come closer than dp,
+   and is as small as f(dp)^4 = 1 at the spacing itself, where it is a fraction eps of the
+   tension it corrects. Antisymmetric in i, j: momentum is conserved pairwise. It is a repulsion
+   like a positive pressure: the pair force is F_i = -m_i m_j (R_i + R_j) f^4 grad_i W_ij.
+------------------------------------------------------------------------- */
+
+inline double artificial_pressure(double eps, double p, double rho)
+{
+  return p < 0.0 ? -eps * p / (rho * rho) : 0.0;
+}
+
+// f^4 = (W(r) / W(dp))^4, from W(r) and 1/W(dp)
+inline double artificial_factor(double W, double wdp_inv)
+{
+  const double f = W * wdp_inv;
+  const double f2 = f * f;
+  return f2 * f2;
+}
+
 // S = sigma / rho^2 = (-p delta + mu eps) / rho^2
 template <int DIM>
 inline void stress_over_rhosq(double *S, double p, double mu, const double *eps, double rho)
