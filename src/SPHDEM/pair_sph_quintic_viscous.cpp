@@ -928,13 +928,17 @@ void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
    (veff) and density (atom->rho), sent to the ghosts
 ------------------------------------------------------------------------- */
 
-template <int NEWTON_PAIR, int LINEAR>
-void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
+/* ----------------------------------------------------------------------
+   the pairs of a boundary particle w (bnd_groupbit) and a non-boundary particle f within the
+   cutoff, in the list range [iifrom, iito): fn(w, f, W_wf, d) with d = x_w - x_f, once per pair
+   for the sums of w (with a half list also where w is the neighbour; with the full list of
+   reproducible yes each boundary particle sums its own pairs)
+------------------------------------------------------------------------- */
+
+template <int NEWTON_PAIR, class F>
+void PairSPHQuinticViscous::boundary_fluid_pairs(int iifrom, int iito, F &&fn)
 {
-  constexpr int NS = LINEAR ? SPHDEM::AdamiMovingSolid::NSUM : SPHDEM::AdamiBoundary::NSUM;
   const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
-  const double *const rho = atom->rho;
   const int *const type = atom->type;
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -963,22 +967,31 @@ void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
       const QuinticKernel &k = Ki[type[j]];
       if (rsq >= k.cutsq) continue;
       const double W = k.W(sqrt(rsq));
-      const double gdr = gvec[0] * delx + gvec[1] * dely + gvec[2] * delz;    // g . (x_i - x_j)
       if (ib) {
-        SPHDEM::AdamiBoundary::add_fluid(B + (size_t) i * NS, W, v[j], pressure[j], rho[j], gdr);
-        if (LINEAR) {
-          const double r[3] = {-delx, -dely, -delz};    // x_f - x_w
-          SPHDEM::AdamiMovingSolid::add_moment(B + (size_t) i * NS, W, r);
-        }
+        const double d[3] = {delx, dely, delz};
+        fn(i, j, W, d);
       } else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
-        SPHDEM::AdamiBoundary::add_fluid(B + (size_t) j * NS, W, v[i], pressure[i], rho[i], -gdr);
-        if (LINEAR) {
-          const double r[3] = {delx, dely, delz};
-          SPHDEM::AdamiMovingSolid::add_moment(B + (size_t) j * NS, W, r);
-        }
+        const double d[3] = {-delx, -dely, -delz};
+        fn(j, i, W, d);
       }
     }
   }
+}
+
+template <int NEWTON_PAIR, int LINEAR>
+void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
+{
+  constexpr int NS = LINEAR ? SPHDEM::AdamiMovingSolid::NSUM : SPHDEM::AdamiBoundary::NSUM;
+  const double *const *const v = atom->v;
+  const double *const rho = atom->rho;
+  boundary_fluid_pairs<NEWTON_PAIR>(iifrom, iito, [&](int w, int f, double W, const double *d) {
+    const double gdr = gvec[0] * d[0] + gvec[1] * d[1] + gvec[2] * d[2];    // g . (x_w - x_f)
+    SPHDEM::AdamiBoundary::add_fluid(B + (size_t) w * NS, W, v[f], pressure[f], rho[f], gdr);
+    if (LINEAR) {
+      const double r[3] = {-d[0], -d[1], -d[2]};    // x_f - x_w
+      SPHDEM::AdamiMovingSolid::add_moment(B + (size_t) w * NS, W, r);
+    }
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -1038,45 +1051,11 @@ template <int NEWTON_PAIR>
 void PairSPHQuinticViscous::wall_visc_loop(int iifrom, int iito, double *const B)
 {
   const int NS = nsum_boundary();
-  const double *const *const x = atom->x;
-  const int *const type = atom->type;
-  const int *const mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int ntp1 = atom->ntypes + 1;
-  const QuinticKernel *const K = kern.data();
-  const int bbit = bnd_groupbit;
   const double *const mue = mueff;
-
-  const int *const ilist = lv.ilist;
-  const int *const numneigh = lv.numneigh;
-  int **const firstneigh = lv.firstneigh;
-
-  for (int ii = iifrom; ii < iito; ii++) {
-    const int i = ilist[ii];
-    const bool ib = (mask[i] & bbit) != 0;
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const QuinticKernel *const Ki = K + (size_t) type[i] * ntp1;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const bool jb = (mask[j] & bbit) != 0;
-      if (ib == jb) continue;
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const QuinticKernel &k = Ki[type[j]];
-      if (rsq >= k.cutsq) continue;
-      const double W = k.W(sqrt(rsq));
-      if (ib) {
-        B[(size_t) i * NS] += W * mue[j];
-        B[(size_t) i * NS + 1] += W;
-      } else if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
-        B[(size_t) j * NS] += W * mue[i];
-        B[(size_t) j * NS + 1] += W;
-      }
-    }
-  }
+  boundary_fluid_pairs<NEWTON_PAIR>(iifrom, iito, [&](int w, int f, double W, const double *) {
+    B[(size_t) w * NS] += W * mue[f];
+    B[(size_t) w * NS + 1] += W;
+  });
 }
 
 void PairSPHQuinticViscous::wall_visc_range(int iifrom, int iito, double *B)

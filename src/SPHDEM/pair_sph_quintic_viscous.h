@@ -230,6 +230,7 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   }
 
   template <int EVFLAG, int NEWTON_PAIR> void repulsion_loop(int, int, double **);
+  template <int NEWTON_PAIR, class F> void boundary_fluid_pairs(int, int, F &&);
   template <int NEWTON_PAIR, int LINEAR> void boundary_loop(int, int, double *);
   template <int NEWTON_PAIR> void solid_loop(int, int, double *);
   template <int NEWTON_PAIR> void wall_visc_loop(int, int, double *);
