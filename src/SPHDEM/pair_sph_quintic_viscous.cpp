@@ -923,12 +923,6 @@ void PairSPHQuinticViscous::volume_range(int ifrom, int ito)
 }
 
 /* ----------------------------------------------------------------------
-   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every boundary particle into
-   B (nall x NSUM, zeroed by the caller), then (boundary_extrapolate) its extrapolated velocity
-   (veff) and density (atom->rho), sent to the ghosts
-------------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
    the pairs of a boundary particle w (bnd_groupbit) and a non-boundary particle f within the
    cutoff, in the list range [iifrom, iito): fn(w, f, W_wf, d) with d = x_w - x_f, once per pair
    for the sums of w (with a half list also where w is the neighbour; with the full list of
@@ -977,6 +971,12 @@ void PairSPHQuinticViscous::boundary_fluid_pairs(int iifrom, int iito, F &&fn)
     }
   }
 }
+
+/* ----------------------------------------------------------------------
+   pass 0 (boundary adami only): Shepard sums of fluid neighbours of every boundary particle into
+   B (nall x NSUM, zeroed by the caller), then (boundary_extrapolate) its extrapolated velocity
+   (veff) and density (atom->rho), sent to the ghosts
+------------------------------------------------------------------------- */
 
 template <int NEWTON_PAIR, int LINEAR>
 void PairSPHQuinticViscous::boundary_loop(int iifrom, int iito, double *const B)
