@@ -69,3 +69,23 @@ add_test(NAME deck.poiseuille_artificial_stress.unchanged
           ${CMAKE_BINARY_DIR}/decks/poiseuille_artificial_stress_np1/final.dump)
 set_tests_properties(deck.poiseuille_artificial_stress.unchanged PROPERTIES LABELS "deck;rheology"
   FIXTURES_REQUIRED "poiseuille_adami_full_N20_np1;poiseuille_artificial_stress_np1")
+
+# Bingham (powerlaw 1 with yield tau_y m; Herschel-Bulkley for n != 1): tau_y = 0.3 of the wall
+# stress, Papanastasiou m = 2000 s, mu_max = 10 mu_ref (the unyielded core, 30% of the channel,
+# at the bound), twice the step (checked against the derived limit at rest, where every particle
+# is at mu_max). Measured 1.39% (N = 20) and 0.42% (N = 40), order 1.72; the power law's 1% at
+# N = 40 is asserted, and the order
+sphdem_deck_test(NAME bingham_poiseuille_N20 DIR examples/rheology INPUT in.powerlaw_poiseuille
+  VARS n 1 tauy 0.3 mumax 10 N 20 dtfac 2 NPS 1 2 COMPARE final.dump
+  CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_powerlaw.py profile.dat --n 1 --tauy 0.3
+        --mumax 10 --steady 2e-4
+  LABELS rheology)
+sphdem_deck_test(NAME bingham_poiseuille_N40 DIR examples/rheology INPUT in.powerlaw_poiseuille
+  VARS n 1 tauy 0.3 mumax 10 N 40 dtfac 2 NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_powerlaw.py profile.dat --n 1 --tauy 0.3
+        --mumax 10 --tol 0.01 --steady 2e-4
+        --coarse ${CMAKE_BINARY_DIR}/decks/bingham_poiseuille_N20_np1/profile.dat 20
+        --min-order 1.0
+  LABELS rheology)
+set_tests_properties(deck.bingham_poiseuille_N40.np1.check PROPERTIES
+  FIXTURES_REQUIRED "bingham_poiseuille_N20_np1;bingham_poiseuille_N40_np1")

@@ -211,7 +211,7 @@ TEST(Rheology, RestartKeepsTheLaw)
   std::vector<double> before, after;
   {
     Lammps L;
-    L.cmds(lattice(8, "sph/quintic/viscous", 2.0, "powerlaw 0.4 0.1 30 gamma 5"));
+    L.cmds(lattice(8, "sph/quintic/viscous", 2.0, "powerlaw 0.4 0.1 30 gamma 5 yield 0.5 3.0"));
     L.cmd(vel);
     L.cmd("run 0 post no");
     int ncol = 0;
@@ -250,6 +250,11 @@ TEST(Rheology, BadInputGivesClearErrors)
       {"powerlaw 0.5 0.1 10", "sph/quintic/viscous viscosity morris",
        "a powerlaw material needs viscosity full"},
       {"gamma 7 foo", "sph/quintic/viscous", "Unknown pair_coeff sph/quintic/viscous keyword foo"},
+      {"yield 1 10", "sph/quintic/viscous", "yield needs powerlaw n mu_min mu_max"},
+      {"powerlaw 1 0.1 10 yield -1 10", "sph/quintic/viscous", "yield: tau_y must be >= 0"},
+      {"powerlaw 1 0.1 10 yield 1 0", "sph/quintic/viscous", "the regularisation m must be > 0"},
+      {"powerlaw 1 0.1 10 yield 1", "sph/quintic/viscous",
+       "Illegal pair_coeff sph/quintic/viscous yield"},
   };
   for (const auto &c : cases) {
     auto deck = lattice(4, c.style, 1.0, c.law);

@@ -367,3 +367,35 @@ TEST(ViscosityLaw, PowerLawValuesBoundsAndTangent)
     EXPECT_EQ(law.tangent_factor(), std::max(1.0, n)) << n;
   }
 }
+
+// Herschel-Bulkley (yield tau_y m on a power law): tau_II = 2 mu e = 2 K e^n + tau_y (1 - exp(-m e))
+// written out, its finite limit K + tau_y m / 2 at rest (n = 1, Bingham), and a tangent along e
+// that stays within max(1, n) mu_eff (the factor the time-step limits use)
+TEST(ViscosityLaw, YieldStressRegularised)
+{
+  const double K = 0.5, tauy = 3.0, m = 40.0;
+  for (double n : {0.5, 1.0, 2.0}) {
+    ViscosityLaw law;
+    law.set_power(K, n, 0.0, 1e9);
+    law.set_yield(tauy, m);
+    for (double e : {1e-3, 0.05, 0.7, 9.0}) {
+      const double tau = 2.0 * K * std::pow(e, n) + tauy * (1.0 - std::exp(-m * e));
+      EXPECT_NEAR(2.0 * law.mu(e * e) * e / tau, 1.0, 1e-12) << "n " << n << " e " << e;
+      const double de = 1e-6 * e;
+      const double dtau =
+          ((e + de) * law.mu((e + de) * (e + de)) - (e - de) * law.mu((e - de) * (e - de))) /
+          (2.0 * de);
+      EXPECT_LE(dtau, law.tangent_factor() * law.mu(e * e) * (1.0 + 1e-6)) << n << " " << e;
+    }
+  }
+  ViscosityLaw bingham;
+  bingham.set_power(K, 1.0, 0.0, 1e9);
+  bingham.set_yield(tauy, m);
+  EXPECT_NEAR(bingham.mu(0.0), K + 0.5 * tauy * m, 1e-12);
+  EXPECT_NEAR(bingham.mu(1e-30), K + 0.5 * tauy * m, 1e-9);
+  ViscosityLaw a, b;
+  a.set_power(K, 1.0, 0.0, 1.0);
+  b = a;
+  b.set_yield(tauy, m);
+  EXPECT_NE(a, b) << "the yield stress makes another material";
+}

@@ -25,6 +25,7 @@ import sys
 
 import numpy as np
 from scipy.integrate import quad
+from scipy.optimize import brentq
 
 
 def read_blocks(path):
@@ -46,17 +47,29 @@ def read_blocks(path):
 
 
 class Law:
-    def __init__(self, K, n, mumin, mumax):
-        self.K, self.n, self.mumin, self.mumax = K, n, mumin, mumax
+    """The bounded law of physics/sphdem_viscosity.h in simple shear (eII = gdot/2), with the
+    Papanastasiou-regularised yield stress tauy (rate scale m) of Herschel-Bulkley."""
+
+    def __init__(self, K, n, mumin, mumax, tauy=0.0, m=0.0):
+        self.K, self.n, self.mumin, self.mumax, self.tauy, self.m = K, n, mumin, mumax, tauy, m
 
     def mu(self, gdot):
         e = np.maximum(np.abs(gdot) / 2.0, 1e-300)
-        return np.clip(self.K * e ** (self.n - 1.0), self.mumin, self.mumax)
+        mu = self.K * e ** (self.n - 1.0)
+        if self.tauy > 0.0:
+            mu = mu - 0.5 * self.tauy * np.expm1(-self.m * e) / e
+        return np.clip(mu, self.mumin, self.mumax)
 
     def gdot(self, tau):
         """Shear rate at shear stress tau >= 0 (the inverse of tau = mu_eff(gdot) gdot)."""
         if tau <= 0.0:
             return 0.0
+        if self.tauy > 0.0:
+            # tau(gdot) = mu(gdot) gdot is increasing: bracket and solve
+            hi = tau / self.mumin if self.mumin > 0.0 else 1.0
+            while float(self.mu(hi)) * hi < tau:
+                hi *= 2.0
+            return brentq(lambda g: float(self.mu(g)) * g - tau, 0.0, hi, xtol=1e-16, rtol=1e-13)
         kg = self.K * 2.0 ** (1.0 - self.n)
         g = (tau / kg) ** (1.0 / self.n)
         m = tau / g
@@ -70,6 +83,9 @@ class Law:
         kg = self.K * 2.0 ** (1.0 - self.n)
         if tau <= 0.0:
             return True
+        if self.tauy > 0.0:
+            g = self.gdot(tau)
+            return float(self.mu(g)) in (self.mumin, self.mumax)
         m = tau / (tau / kg) ** (1.0 / self.n)
         return m > self.mumax or m < self.mumin
 
@@ -94,6 +110,8 @@ def main():
     ap.add_argument('--rho0', type=float, default=1000.0)
     ap.add_argument('--F', type=float, default=2e-4)
     ap.add_argument('--muref', type=float, default=1e-3)
+    ap.add_argument('--tauy', type=float, default=0.0, help='yield stress / wall shear stress, as the deck')
+    ap.add_argument('--mreg', type=float, default=2000.0, help='Papanastasiou m (s), as the deck')
     ap.add_argument('--tol', type=float, default=None, help='max relative L2 error of the last profile')
     ap.add_argument('--steady', type=float, default=None,
                     help='max relative L2 change of the profile over the last output interval')
@@ -105,7 +123,8 @@ def main():
 
     eIIw = a.rho0 * a.F * a.L / 2.0 / a.muref / 2.0
     K = a.muref / eIIw ** (a.n - 1.0)
-    law = Law(K, a.n, a.mumin * a.muref, a.mumax * a.muref)
+    law = Law(K, a.n, a.mumin * a.muref, a.mumax * a.muref,
+              a.tauy * a.rho0 * a.F * a.L / 2.0, a.mreg)
     blocks = read_blocks(a.profile)
     if len(blocks) < 2:
         sys.exit('need at least two profile blocks in ' + a.profile)

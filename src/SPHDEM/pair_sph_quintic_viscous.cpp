@@ -279,7 +279,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max]
+   pair_coeff I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max [yield tau_y m]]
                                            material of types I (I..J must be a diagonal block);
                                            with powerlaw the mu column is the consistency K
    pair_coeff I J h                        smoothing length of a mixed pair only
@@ -288,9 +288,10 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
 void PairSPHQuinticViscous::coeff(int narg, char **arg)
 {
   if (narg != 3 && narg < 6)
-    error->all(FLERR,
-               "Incorrect args for pair_coeff sph/quintic/viscous: expected "
-               "'I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max]' or 'I J h'");
+    error->all(
+        FLERR,
+        "Incorrect args for pair_coeff sph/quintic/viscous: expected "
+        "'I J rho0 c0 mu h [gamma g] [powerlaw n mu_min mu_max [yield tau_y m]]' or 'I J h'");
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -313,6 +314,8 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
     int gamma = 7;
     SPHDEM::ViscosityLaw vlaw;
     vlaw.set_newtonian(mu_one);
+    double tauy = 0.0, mreg = 0.0;
+    int yield_arg = 0;
     for (int iarg = 6; iarg < narg;) {
       if (strcmp(arg[iarg], "gamma") == 0) {
         if (iarg + 2 > narg)
@@ -349,6 +352,21 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
                      mu_one);
         vlaw.set_power(mu_one, n, lo, hi);
         iarg += 4;
+      } else if (strcmp(arg[iarg], "yield") == 0) {
+        if (iarg + 3 > narg)
+          utils::missing_cmd_args(FLERR, "pair_coeff sph/quintic/viscous yield tau_y m", error);
+        tauy = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        mreg = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(tauy >= 0.0))
+          error->all(FLERR, iarg + 1,
+                     "Pair_coeff sph/quintic/viscous yield: tau_y must be >= 0, got {}", tauy);
+        if (!(mreg > 0.0) || !std::isfinite(mreg))
+          error->all(FLERR, iarg + 2,
+                     "Pair_coeff sph/quintic/viscous yield: the regularisation m must be > 0, got "
+                     "{}",
+                     mreg);
+        yield_arg = iarg;
+        iarg += 3;
       } else {
         error->all(FLERR, iarg, "Unknown pair_coeff sph/quintic/viscous keyword {}", arg[iarg]);
       }
@@ -360,6 +378,13 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
     if (!(mu_one >= 0.0))
       error->all(FLERR, 4, "Pair_coeff sph/quintic/viscous: viscosity mu must be >= 0, got {}",
                  mu_one);
+    if (yield_arg) {
+      if (!vlaw.power)
+        error->all(FLERR, yield_arg,
+                   "Pair_coeff sph/quintic/viscous: yield needs powerlaw n mu_min mu_max (a "
+                   "Bingham material is powerlaw 1 with yield)");
+      vlaw.set_yield(tauy, mreg);
+    }
     for (int i = ilo; i <= ihi; i++) set_material(i, rho0, c0, vlaw, gamma);
   }
 
@@ -1577,9 +1602,9 @@ void PairSPHQuinticViscous::write_restart(FILE *fp)
       fwrite(&eos[i].c0, sizeof(double), 1, fp);
       fwrite(&mu[i], sizeof(double), 1, fp);
       fwrite(&eos[i].gamma, sizeof(int), 1, fp);
-      const double lawv[3] = {law[i].n, law[i].mumin, law[i].mumax};
+      const double lawv[5] = {law[i].n, law[i].mumin, law[i].mumax, law[i].tauy, law[i].mreg};
       fwrite(&law[i].power, sizeof(int), 1, fp);
-      fwrite(lawv, sizeof(double), 3, fp);
+      fwrite(lawv, sizeof(double), 5, fp);
     }
   }
   for (int i = 1; i <= atom->ntypes; i++)
@@ -1596,7 +1621,7 @@ void PairSPHQuinticViscous::read_restart(FILE *fp)
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
     int flag = 0, ivals[2] = {7, 0};
-    double buf[3] = {0.0, 0.0, 0.0}, lawv[3] = {1.0, 0.0, 0.0};
+    double buf[3] = {0.0, 0.0, 0.0}, lawv[5] = {1.0, 0.0, 0.0, 0.0, 0.0};
     if (me == 0) utils::sfread(FLERR, &flag, sizeof(int), 1, fp, nullptr, error);
     MPI_Bcast(&flag, 1, MPI_INT, 0, world);
     if (flag) {
@@ -1604,15 +1629,16 @@ void PairSPHQuinticViscous::read_restart(FILE *fp)
         utils::sfread(FLERR, buf, sizeof(double), 3, fp, nullptr, error);
         utils::sfread(FLERR, &ivals[0], sizeof(int), 1, fp, nullptr, error);
         utils::sfread(FLERR, &ivals[1], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, lawv, sizeof(double), 3, fp, nullptr, error);
+        utils::sfread(FLERR, lawv, sizeof(double), 5, fp, nullptr, error);
       }
       MPI_Bcast(buf, 3, MPI_DOUBLE, 0, world);
       MPI_Bcast(ivals, 2, MPI_INT, 0, world);
-      MPI_Bcast(lawv, 3, MPI_DOUBLE, 0, world);
+      MPI_Bcast(lawv, 5, MPI_DOUBLE, 0, world);
       SPHDEM::ViscosityLaw vlaw;
-      if (ivals[1])
+      if (ivals[1]) {
         vlaw.set_power(buf[2], lawv[0], lawv[1], lawv[2]);
-      else
+        vlaw.set_yield(lawv[3], lawv[4]);
+      } else
         vlaw.set_newtonian(buf[2]);
       set_material(i, buf[0], buf[1], vlaw, ivals[0]);
     }

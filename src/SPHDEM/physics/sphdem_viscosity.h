@@ -44,6 +44,16 @@ namespace SPHDEM {
    The tangent of the law along the current strain rate is n mu_eff (and mu_eff across it), so
    the stiffest viscous response of a power-law particle is max(1, n) mu_eff inside the bounds:
    that is the viscosity the time-step limits of fix sph/predcorr use.
+
+   Herschel-Bulkley (keyword yield tau_y m after powerlaw; Bingham for n = 1): a yield stress
+   tau_y (Pa) below which the material hardly flows, regularised after Papanastasiou (1987) with
+   the rate scale m (s) so that the law stays finite and smooth:
+
+     mu_eff = min(mu_max, max(mu_min, K eII^(n-1) + tau_y (1 - exp(-m eII)) / (2 eII)))
+
+   i.e. tau_II = 2 mu_eff eII = 2 K eII^n + tau_y (1 - exp(-m eII)) between the bounds. At rest the
+   yield part tends to tau_y m / 2. Its tangent d tau_II / d(2 eII) is at most its secant (the
+   yield term is concave in eII), so max(1, n) mu_eff still bounds the stiffest response.
 ------------------------------------------------------------------------- */
 
 template <int DIM> inline double strain_rate_invariant_sq(const double *eps)
@@ -62,9 +72,11 @@ struct ViscosityLaw {
   double n;        // flow index (1: Newtonian)
   double mumin;    // bounds of mu_eff (Pa s), power law only
   double mumax;
-  int power;    // 0: Newtonian, 1: power law
+  int power;      // 0: Newtonian, 1: power law
+  double tauy;    // yield stress (Pa) of a Herschel-Bulkley material, 0 otherwise
+  double mreg;    // its Papanastasiou rate scale m (s)
 
-  ViscosityLaw() : K(0.0), n(1.0), mumin(0.0), mumax(0.0), power(0) {}
+  ViscosityLaw() : K(0.0), n(1.0), mumin(0.0), mumax(0.0), power(0), tauy(0.0), mreg(0.0) {}
 
   void set_newtonian(double mu)
   {
@@ -72,6 +84,7 @@ struct ViscosityLaw {
     n = 1.0;
     mumin = mumax = mu;
     power = 0;
+    tauy = mreg = 0.0;
   }
 
   void set_power(double K_, double n_, double mumin_, double mumax_)
@@ -81,6 +94,14 @@ struct ViscosityLaw {
     mumin = mumin_;
     mumax = mumax_;
     power = 1;
+    tauy = mreg = 0.0;
+  }
+
+  // a yield stress on a power law (Herschel-Bulkley; Bingham with n = 1)
+  void set_yield(double tauy_, double m_)
+  {
+    tauy = tauy_;
+    mreg = m_;
   }
 
   // mu_eff (Pa s) at eII^2 (1/s^2): K itself for a Newtonian material. One pow per particle and
@@ -88,7 +109,14 @@ struct ViscosityLaw {
   double mu(double eII2) const
   {
     if (!power) return K;
-    const double m = K * pow(eII2, 0.5 * (n - 1.0));
+    double m = K * pow(eII2, 0.5 * (n - 1.0));
+    if (tauy > 0.0) {
+      // tau_y (1 - exp(-m e)) / (2 e), with its limit tau_y m / 2 at e = 0 (expm1 keeps the
+      // digits where m e is small)
+      const double e = sqrt(eII2);
+      const double x = mreg * e;
+      m += (x > 1.0e-12) ? -0.5 * tauy * expm1(-x) / e : 0.5 * tauy * mreg;
+    }
     return m > mumax ? mumax : (m < mumin ? mumin : m);
   }
 
@@ -100,7 +128,8 @@ struct ViscosityLaw {
 
   bool operator==(const ViscosityLaw &o) const
   {
-    return power == o.power && K == o.K && n == o.n && mumin == o.mumin && mumax == o.mumax;
+    return power == o.power && K == o.K && n == o.n && mumin == o.mumin && mumax == o.mumax &&
+        tauy == o.tauy && mreg == o.mreg;
   }
   bool operator!=(const ViscosityLaw &o) const { return !(*this == o); }
 };
