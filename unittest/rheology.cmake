@@ -89,3 +89,24 @@ sphdem_deck_test(NAME bingham_poiseuille_N40 DIR examples/rheology INPUT in.powe
   LABELS rheology)
 set_tests_properties(deck.bingham_poiseuille_N40.np1.check PROPERTIES
   FIXTURES_REQUIRED "bingham_poiseuille_N20_np1;bingham_poiseuille_N40_np1")
+
+# Tensile control (tensile_control yes, the difference form of the pressure gradient in tension,
+# with density_diffusion 0.1, as delta+-SPH combines them): robust where the artificial stress is
+# not, a square lattice with a 0.15 dx disordered start (measured 0 pairs, velocity error 0.81%;
+# the artificial stress 26-32% there, nothing 170 pairs), on 1 and 2 ranks
+sphdem_deck_test(NAME tensile_patch_control DIR examples/rheology INPUT in.tensile_patch
+  VARS eps 0 tic yes ddiff 0.1 lat sq disorder 0.15 NPS 1 2
+  CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_tensile.py final.dump --max-pairs 0 --max-verr 0.02
+  LABELS rheology)
+# and where the pressure stays near zero it changes nothing measurable (measured 1.5e-8)
+sphdem_deck_test(NAME poiseuille_tensile_control DIR examples/poiseuille INPUT in.poiseuille
+  VARS N 20 visc full bnd adami tic yes NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow poiseuille
+        --dt 2.5e-4 --tol 0.01
+  LABELS rheology)
+add_test(NAME deck.poiseuille_tensile_control.unchanged
+  COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-6 --cols vx
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_adami_full_N20_np1/final.dump
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_tensile_control_np1/final.dump)
+set_tests_properties(deck.poiseuille_tensile_control.unchanged PROPERTIES LABELS "deck;rheology"
+  FIXTURES_REQUIRED "poiseuille_adami_full_N20_np1;poiseuille_tensile_control_np1")

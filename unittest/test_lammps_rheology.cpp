@@ -327,3 +327,40 @@ TEST(Rheology, ArtificialStressBadInput)
     EXPECT_NE(err.find(c.expect), std::string::npos) << c.kw << ": got '" << err << "'";
   }
 }
+
+// tensile_control yes (the difference form of the pressure gradient for particles in tension, as
+// the TIC of delta+-SPH): a uniform tension exerts no pair force, so the displaced particle is
+// neither pulled further nor anywhere else; compression is the symmetric form bitwise
+TEST(Rheology, TensileControlRemovesThePullOfAUniformTension)
+{
+  auto forces_displaced = [](double rho, const std::string &kw) {
+    Lammps L;
+    auto deck = lattice(10, "sph/quintic/viscous " + kw, 1e-3, "");
+    deck.insert(deck.begin() + 4, "atom_modify map array");
+    L.cmds(deck);
+    L.cmd(fmt::format("set group all sph/rho {}", rho));
+    L.cmd("group one id 45");
+    L.cmd("displace_atoms one move 5e-5 0 0 units box");
+    L.cmd("run 0 post no");
+    std::vector<double> f;
+    for (int i = 0; i < L.atom()->nlocal; i++) {
+      f.push_back(L.atom()->f[i][0]);
+      f.push_back(L.atom()->f[i][1]);
+    }
+    return f;
+  };
+  const auto tens0 = forces_displaced(990.0, "");
+  const auto tens = forces_displaced(990.0, "tensile_control yes");
+  double scale = 0.0, worst = 0.0;
+  for (size_t k = 0; k < tens.size(); k++) {
+    scale = std::max(scale, std::fabs(tens0[k]));
+    worst = std::max(worst, std::fabs(tens[k]));
+  }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-12 * scale) << "no pair force from a uniform tension";
+  EXPECT_EQ(forces_displaced(1010.0, "tensile_control yes"), forces_displaced(1010.0, ""))
+      << "compression: the symmetric form";
+  auto deck =
+      lattice(4, "sph/quintic/viscous artificial_stress 0.2 1e-3 tensile_control yes", 1.0, "");
+  EXPECT_NE(error_of(deck).find("give one"), std::string::npos);
+}

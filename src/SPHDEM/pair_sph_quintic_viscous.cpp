@@ -58,6 +58,7 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   diff_delta = art_eps = art_dp = 0.0;
   rart = nullptr;
+  tic = 0;
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -141,6 +142,7 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   iface_mode = IFACE_PLAIN;
   diff_delta = 0.0;
   art_eps = art_dp = 0.0;
+  tic = 0;
   rep_group.clear();
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
@@ -252,6 +254,11 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
                    "must be > 0, got {}",
                    art_dp);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "tensile_control") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous tensile_control", error);
+      tic = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "repulsion") == 0) {
       if (iarg + 4 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous repulsion group-ID D r0",
@@ -276,6 +283,10 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
       error->all(FLERR, iarg, "Unknown pair_style sph/quintic/viscous keyword {}", arg[iarg]);
     }
   }
+  if (tic && art_eps > 0.0)
+    error->all(FLERR,
+               "Pair_style sph/quintic/viscous: artificial_stress and tensile_control are two "
+               "remedies for the same instability; give one");
 }
 
 /* ----------------------------------------------------------------------
@@ -862,8 +873,8 @@ void PairSPHQuinticViscous::eval_range(int evflag_, const double *const *v, int 
       },
       Values<0, 1>{}, evflag_, Values<0, 1, SPHDEM::FULL_OWN>{}, pair_order(),
       Values<VISC_NONE, VISC_FULL, VISC_MORRIS, VISC_FULL_STAB, VISC_FULL_STAB_PERATOM>{},
-      visc_mode, Values<2, 3>{}, dim, Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0, Values<0, 1>{},
-      rart ? 1 : 0);
+      visc_mode, Values<2, 3>{}, dim, Values<0, 1>{}, diff_delta > 0.0 ? 1 : 0, Values<0, 1, 2>{},
+      rart ? 1 : (tic ? 2 : 0));
 }
 
 /* ----------------------------------------------------------------------
@@ -1367,6 +1378,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
   const double *const Dd = diffc.data();
   const double *const rhov = atom->rho;    // density diffusion: the densities themselves
   const double *const ra = rart;           // artificial stress: R of each atom
+  const double *const pr = pressure;       // tensile control: the pressures
   const double *const wdi = wdpinv.data();
 
   const int *const ilist = lv.ilist;
@@ -1446,7 +1458,7 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
         }
       }
 
-      if (ART) {
+      if (ART == 1) {
         // Monaghan's repulsion of particles in tension (sphdem_sph_stress.h); W at the pair's
         // distance, with one more kernel evaluation per pair
         const double Rsum = ra[i] + ra[j];
@@ -1459,9 +1471,22 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
           if (DIM == 3) fz += fa * gz;
         }
       }
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
+      // tensile control: a particle in tension takes the difference form of the pressure
+      // gradient (sphdem_sph_stress.h); ci, cj the changes of the pair coefficient for i and j
+      double ci = 0.0, cj = 0.0;
+      if (ART == 2) {
+        const double p_i = pr[i], p_j = pr[j];
+        if (p_i < 0.0 || p_j < 0.0) {
+          const double irhoj = Sj[NC];
+          const double psym = p_i * irhoi * irhoi + p_j * irhoj * irhoj;
+          const double pdif = (p_j - p_i) * irhoi * irhoj;
+          if (p_i < 0.0) ci = mimj * SPHDEM::tensile_control_i(psym, pdif);
+          if (p_j < 0.0) cj = mimj * SPHDEM::tensile_control_j(psym, pdif);
+        }
+      }
+      fxi += fx + ci * gx;
+      fyi += fy + ci * gy;
+      fzi += fz + ci * gz;
       drhoi += mj * vdotg;
       double dd = 0.0;
       if (DIFF) {
@@ -1469,9 +1494,9 @@ void PairSPHQuinticViscous::eval(const double *const *const v, int iifrom, int i
         drhoi += dd * mj * Sj[NC];    // V_j = m_j / rho_j
       }
       if (SPHDEM::adds_to_j<NEWTON_PAIR>(j, nlocal)) {
-        ff[j].x -= fx;
-        ff[j].y -= fy;
-        if (DIM == 3) ff[j].z -= fz;
+        ff[j].x -= fx - cj * gx;
+        ff[j].y -= fy - cj * gy;
+        if (DIM == 3) ff[j].z -= fz - cj * gz;
         drho[j] += mi * vdotg;
         if (DIFF) drho[j] -= dd * mi * irhoi;
       }
@@ -1662,10 +1687,10 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
     fwrite(str.c_str(), sizeof(char), n, fp);
   };
   const int ivals[4] = {visc_request, bnd_mode, iface_mode, bnd_linear};
-  const double dvals[10] = {trace_factor, gvec[0],      gvec[1],    gvec[2], stab_beta,
-                            repulsion.D,  repulsion.r0, diff_delta, art_eps, art_dp};
+  const double dvals[11] = {trace_factor, gvec[0],    gvec[1], gvec[2], stab_beta,   repulsion.D,
+                            repulsion.r0, diff_delta, art_eps, art_dp,  (double) tic};
   fwrite(ivals, sizeof(int), 4, fp);
-  fwrite(dvals, sizeof(double), 10, fp);
+  fwrite(dvals, sizeof(double), 11, fp);
   write_string(bnd_group);
   write_string(rep_group);
 }
@@ -1683,13 +1708,13 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
     return std::string(buf.data());
   };
   int ivals[4] = {0, 0, 0, 0};
-  double dvals[10] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double dvals[11] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
     utils::sfread(FLERR, ivals, sizeof(int), 4, fp, nullptr, error);
-    utils::sfread(FLERR, dvals, sizeof(double), 10, fp, nullptr, error);
+    utils::sfread(FLERR, dvals, sizeof(double), 11, fp, nullptr, error);
   }
   MPI_Bcast(ivals, 4, MPI_INT, 0, world);
-  MPI_Bcast(dvals, 10, MPI_DOUBLE, 0, world);
+  MPI_Bcast(dvals, 11, MPI_DOUBLE, 0, world);
   visc_request = ivals[0];
   bnd_mode = ivals[1];
   iface_mode = ivals[2];
@@ -1703,6 +1728,7 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
   diff_delta = dvals[7];
   art_eps = dvals[8];
   art_dp = dvals[9];
+  tic = dvals[10] != 0.0 ? 1 : 0;
   bnd_group = read_string();
   rep_group = read_string();
 }

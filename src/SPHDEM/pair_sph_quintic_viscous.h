@@ -151,6 +151,9 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   // paper's form), 1/W(dp) per type pair, (ntypes+1)^2, and the per-atom R = eps |p|/rho^2 of
   // the particles in tension (local and ghost; null when off)
   double art_eps, art_dp;
+  // tensile_control keyword: the difference form of the pressure gradient for particles in
+  // tension (sphdem_sph_stress.h); 0 off
+  int tic;
   std::vector<double> wdpinv;
   double *rart;
   int comm_stage;     // which array pack_*_comm moves

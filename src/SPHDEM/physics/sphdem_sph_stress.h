@@ -216,6 +216,36 @@ inline double artificial_factor(double W, double wdp_inv)
   return f2 * f2;
 }
 
+/* ----------------------------------------------------------------------
+   Tensile instability control (the TIC of the delta+-SPH model, Sun, Colagrossi, Marrone,
+   Antuono & Zhang 2018, Comput. Methods Appl. Mech. Engrg. 336, 60; an SPHDEM extension,
+   pair_style keyword tensile_control yes, off in the paper's form). A particle in tension
+   (p_i < 0) takes the pressure gradient in its difference form
+
+     dv_i/dt |p = - sum_j m_j (p_j - p_i) / (rho_i rho_j) grad_i W_ij
+
+   instead of the symmetric - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij. A uniform tension
+   then exerts no pair force at all, so it pulls no pair together; the form is exact (zero) for a
+   uniform field and consistent for a linear one. The price: where a particle is in tension its
+   pair forces are no longer equal and opposite, so momentum is conserved only up to the
+   discretisation error of the pressure gradient there. With the pair force written
+   F_i = m_i m_j (S_i + S_j) . grad_i W_ij of the stress record, the change is
+
+     F_i += m_i m_j (psym - pdif) grad_i W_ij          (p_i < 0)
+     F_j += m_i m_j (-pdif - psym) grad_i W_ij         (p_j < 0; F_j = -F_i otherwise)
+
+   psym = p_i/rho_i^2 + p_j/rho_j^2, pdif = (p_j - p_i)/(rho_i rho_j) (Pa m^6/kg^2).
+------------------------------------------------------------------------- */
+
+inline double tensile_control_i(double psym, double pdif)
+{
+  return psym - pdif;
+}
+inline double tensile_control_j(double psym, double pdif)
+{
+  return -pdif - psym;
+}
+
 // S = sigma / rho^2 = (-p delta + mu eps) / rho^2
 template <int DIM>
 inline void stress_over_rhosq(double *S, double p, double mu, const double *eps, double rho)
