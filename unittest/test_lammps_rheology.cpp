@@ -65,6 +65,39 @@ State forces(const std::vector<std::string> &deck, const std::string &velocity)
   return s;
 }
 
+// the forces (fx, fy of every atom, in atom order) on a 10 x 10 periodic lattice at uniform
+// density rho (p < 0 below rho0 = 1000) with atom 45 displaced by 0.05 dx along x, with the pair
+// style keywords kw
+std::vector<double> forces_displaced(double rho, const std::string &kw)
+{
+  Lammps L;
+  auto deck = lattice(10, "sph/quintic/viscous " + kw, 1e-3, "");
+  deck.insert(deck.begin() + 4, "atom_modify map array");
+  L.cmds(deck);
+  L.cmd(fmt::format("set group all sph/rho {}", rho));
+  L.cmd("group one id 45");
+  L.cmd("displace_atoms one move 5e-5 0 0 units box");
+  L.cmd("run 0 post no");
+  std::vector<double> f(2 * L.atom()->nlocal);
+  for (int i = 0; i < L.atom()->nlocal; i++) {
+    f[2 * (L.atom()->tag[i] - 1)] = L.atom()->f[i][0];
+    f[2 * (L.atom()->tag[i] - 1) + 1] = L.atom()->f[i][1];
+  }
+  return f;
+}
+
+// the displaced atom's fx, and the total force (px, py)
+std::vector<double> force_on_displaced(double rho, const std::string &kw)
+{
+  const auto f = forces_displaced(rho, kw);
+  double px = 0.0, py = 0.0;
+  for (size_t k = 0; k < f.size(); k += 2) {
+    px += f[k];
+    py += f[k + 1];
+  }
+  return {f[2 * 44], px, py};
+}
+
 }    // namespace
 
 // n = 1 with bounds around K is the Newtonian material: the same forces and rates bitwise, with
@@ -279,23 +312,6 @@ TEST(Rheology, BadInputGivesClearErrors)
 // bitwise; momentum is conserved
 TEST(Rheology, ArtificialStressActsInTensionOnly)
 {
-  auto force_on_displaced = [](double rho, const std::string &kw) {
-    Lammps L;
-    auto deck = lattice(10, "sph/quintic/viscous " + kw, 1e-3, "");
-    deck.insert(deck.begin() + 4, "atom_modify map array");
-    L.cmds(deck);
-    L.cmd(fmt::format("set group all sph/rho {}", rho));
-    L.cmd("group one id 45");
-    L.cmd("displace_atoms one move 5e-5 0 0 units box");
-    L.cmd("run 0 post no");
-    double px = 0.0, py = 0.0;
-    for (int i = 0; i < L.atom()->nlocal; i++) {
-      px += L.atom()->f[i][0];
-      py += L.atom()->f[i][1];
-    }
-    const int i = L.atom()->map(45);
-    return std::vector<double>{L.atom()->f[i][0], px, py};
-  };
   const auto tens0 = force_on_displaced(990.0, "");
   const auto tens = force_on_displaced(990.0, "artificial_stress 0.2 1e-3");
   const auto comp0 = force_on_displaced(1010.0, "");
@@ -333,22 +349,6 @@ TEST(Rheology, ArtificialStressBadInput)
 // neither pulled further nor anywhere else; compression is the symmetric form bitwise
 TEST(Rheology, TensileControlRemovesThePullOfAUniformTension)
 {
-  auto forces_displaced = [](double rho, const std::string &kw) {
-    Lammps L;
-    auto deck = lattice(10, "sph/quintic/viscous " + kw, 1e-3, "");
-    deck.insert(deck.begin() + 4, "atom_modify map array");
-    L.cmds(deck);
-    L.cmd(fmt::format("set group all sph/rho {}", rho));
-    L.cmd("group one id 45");
-    L.cmd("displace_atoms one move 5e-5 0 0 units box");
-    L.cmd("run 0 post no");
-    std::vector<double> f;
-    for (int i = 0; i < L.atom()->nlocal; i++) {
-      f.push_back(L.atom()->f[i][0]);
-      f.push_back(L.atom()->f[i][1]);
-    }
-    return f;
-  };
   const auto tens0 = forces_displaced(990.0, "");
   const auto tens = forces_displaced(990.0, "tensile_control yes");
   double scale = 0.0, worst = 0.0;
