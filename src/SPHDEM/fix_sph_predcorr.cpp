@@ -266,14 +266,8 @@ void FixSPHPredCorr::final_integrate()
     if (move_flag) {
       for (int d = 0; d < 3; d++) {
         const double a = f[i][d] * minv;
-        // a velocity changed between the predictor and here by someone else (fix deform remap v
-        // adds the box's velocity to an atom that crosses a periodic boundary): the stored v_n
-        // takes the same change, or the corrector would give the atom back its old velocity. The
-        // predicted value is recomputed with the predictor's own operations, so that an atom
-        // nobody touched compares bit for bit equal and keeps its v_n unchanged
-        double vh = s[d];
-        vh += 0.5 * dtv * s[4 + d];
-        if (v[i][d] != vh) s[d] += v[i][d] - vh;
+        // a velocity that fix deform remap v changed since the predictor keeps the change
+        PredictorCorrector::keep_outside_change(v[i][d], s[d], s[4 + d], dtv);
         PredictorCorrector::correct_position(x[i][d], v[i][d], s[d], dtv);
         PredictorCorrector::correct(v[i][d], s[d], a, dtv);
         s[4 + d] = a;

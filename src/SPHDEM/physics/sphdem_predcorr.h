@@ -25,11 +25,26 @@ namespace SPHDEM {
 ------------------------------------------------------------------------- */
 
 struct PredictorCorrector {
+  // the predicted value y_{n+1/2} = y_n + f_pred dt/2
+  static inline double half_step(double yn, double rate_prev, double dt)
+  {
+    return yn + 0.5 * dt * rate_prev;
+  }
   // predictor of a rate-driven quantity: store y_n, advance by half a step
   static inline void predict(double &y, double &yn, double rate_prev, double dt)
   {
     yn = y;
-    y += 0.5 * dt * rate_prev;
+    y = half_step(yn, rate_prev, dt);
+  }
+  // before the corrector: a value that something else changed after the predictor (fix deform
+  // remap v adds the box velocity to an atom crossing a periodic boundary) carries the same
+  // change into the stored y_n, or the corrector y_n + dt f would undo it. The predicted value is
+  // recomputed with the predictor's own operations, so an untouched value compares bit-equal
+  // and leaves y_n as it was
+  static inline void keep_outside_change(double y, double &yn, double rate_prev, double dt)
+  {
+    const double yh = half_step(yn, rate_prev, dt);
+    if (y != yh) yn += y - yh;
   }
   // predictor of a position: x_{n+1/2} = x_n + v_n dt/2
   static inline void predict_position(double &x, double vn, double dt) { x += 0.5 * dt * vn; }
