@@ -101,6 +101,67 @@ TEST(SPHPair, LinearVelocityGivesExactStrainRate)
   }
 }
 
+// gradient_correction mean (SPHDEM extension, sphdem_kernel_quintic.h GradientMoment): measured
+// over interior particles of a square lattice, c is 1 / m0 of the infinite lattice, and the
+// strain rate of a linear velocity field is then the continuum tensor itself (the paper's
+// kernel gives m0 times it, 8e-4 off at h = dx: the test above)
+TEST(SPHPair, GradientCorrectionMakesTheLatticeGradientExact)
+{
+  const double G[2][2] = {{0.7, -1.3}, {0.4, -0.2}};
+  for (double hfac : {1.0, 1.3}) {
+    for (const char *newton : {"on", "off"}) {
+      Lammps L;
+      auto cmds =
+          lattice_2d(24, "f f p", hfac, "sph/quintic/viscous gradient_correction mean inner");
+      cmds.insert(cmds.begin() + 2, std::string("newton ") + newton);
+      L.cmds(cmds);
+      // the particles with full support (3 h from every edge)
+      const double margin = 3.0 * hfac * 1e-3 + 1e-6, hi = 24e-3 - margin;
+      L.cmd(
+          fmt::format("region inner block {} {} {} {} INF INF units box", margin, hi, margin, hi));
+      L.cmd("group inner region inner");
+      L.cmd(fmt::format("variable vx atom {}*x+{}*y+0.01", G[0][0], G[1][0]));
+      L.cmd(fmt::format("variable vy atom {}*x+{}*y-0.02", G[0][1], G[1][1]));
+      L.cmd("velocity all set v_vx v_vy 0.0");
+      L.cmd("run 0 post no");
+      int dim = -1;
+      auto *c = (double *) L.lmp->force->pair->extract("gradient_scale", dim);
+      ASSERT_NE(c, nullptr);
+      EXPECT_EQ(dim, 1);
+      const double m0 = lattice_moment(hfac);
+      EXPECT_NEAR(c[1], 1.0 / m0, 1e-12) << "h/dx " << hfac << " newton " << newton;
+      EXPECT_GT(std::fabs(m0 - 1.0), 1e-4) << "the lattice moment is not 1 at h/dx " << hfac;
+
+      int ncol = -1;
+      auto eps = (double **) L.lmp->force->pair->extract_peratom("strain_rate", ncol);
+      ASSERT_NE(eps, nullptr);
+      const double tf = 2.0 / 3.0, div = G[0][0] + G[1][1];
+      const double cont[3] = {2 * G[0][0] - tf * div, 2 * G[1][1] - tf * div, G[0][1] + G[1][0]};
+      int checked = 0;
+      double **x = L.atom()->x;
+      for (int i = 0; i < L.atom()->nlocal; i++) {
+        if (x[i][0] < margin || x[i][0] > hi || x[i][1] < margin || x[i][1] > hi) continue;
+        for (int k = 0; k < 3; k++) EXPECT_NEAR(eps[i][k], cont[k], 1e-10) << "atom " << i;
+        checked++;
+      }
+      EXPECT_GT(checked, 100);
+    }
+  }
+  // bad input
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"gradient_correction sharp", "gradient_correction sharp: use none or mean group-ID"},
+      {"gradient_correction mean", "gradient_correction mean group-ID"},
+      {"gradient_correction mean nogroup", "gradient_correction mean: group nogroup does not"},
+      {"gradient_correction mean empty", "group empty has no SPH particle to measure"}};
+  for (const auto &b : bad) {
+    auto cmds = lattice_2d(4, "p p p", 1.0, "sph/quintic/viscous " + b.first);
+    cmds.push_back("group empty empty");
+    cmds.push_back("run 0 post no");
+    const std::string err = error_of(cmds);
+    EXPECT_NE(err.find(b.second), std::string::npos) << b.first << ": got '" << err << "'";
+  }
+}
+
 TEST(SPHPair, UniformStateHasNoRatesAndNoForces)
 {
   Lammps L;
@@ -119,10 +180,11 @@ TEST(SPHPair, UniformStateHasNoRatesAndNoForces)
 }
 
 // total momentum of a periodic box with random velocities and density noise
-static void momentum_check(const std::string &visc, const std::string &newton)
+static void momentum_check(const std::string &visc, const std::string &newton,
+                           const std::string &extra = "")
 {
   Lammps L;
-  auto cmds = lattice_2d(16, "p p p", 1.0, "sph/quintic/viscous viscosity " + visc);
+  auto cmds = lattice_2d(16, "p p p", 1.0, "sph/quintic/viscous viscosity " + visc + extra);
   cmds.insert(cmds.begin() + 2, "newton " + newton);
   L.cmds(cmds);
   L.cmd("velocity all create 1.0e20 4928459 dist gaussian mom yes");    // ~ 0.05 m/s
@@ -153,6 +215,13 @@ TEST(SPHPair, MomentumConservedFullNewtonOff)
 TEST(SPHPair, MomentumConservedMorris)
 {
   momentum_check("morris", "on");
+}
+// one scale per type pair keeps the pair forces antisymmetric
+TEST(SPHPair, MomentumConservedWithGradientCorrection)
+{
+  momentum_check("full", "on", " gradient_correction mean all");
+  momentum_check("full", "off", " gradient_correction mean all");
+  momentum_check("morris", "on", " gradient_correction mean all");
 }
 
 TEST(SPHPair, MassIsConstantAndRestStaysAtRest)
@@ -460,11 +529,12 @@ TEST(SPHPredCorr, DerivedViscousLimitIsTheLatticeSpectrum)
 }
 
 // a run split by write_restart/read_restart continues as the unbroken run (issue 3, item 8)
-static void restart_check(const std::string &fixargs)
+static void restart_check(const std::string &fixargs,
+                          const std::string &pairstyle = "sph/quintic/viscous")
 {
   const std::string file = "sphdem_test_restart.bin";
-  auto setup = [&fixargs](Lammps &L) {
-    L.cmds(lattice_2d(12, "p p p"));
+  auto setup = [&fixargs, &pairstyle](Lammps &L) {
+    L.cmds(lattice_2d(12, "p p p", 1.0, pairstyle));
     L.cmd("velocity all create 1.0e20 87287 dist gaussian mom yes");
     L.cmd("fix int all sph/predcorr check none" + fixargs);
     L.cmd("timestep 2.0e-5");
@@ -527,6 +597,9 @@ TEST(SPHPredCorr, RestartMatchesUnbrokenRun)
   restart_check("");
   // the adaptive step: the restart file carries the step, the schedule follows the step number
   restart_check(" adapt 7 0.5");
+  // gradient_correction mean: the restart file carries c of the first run's start; measured
+  // again at the restart's state it would differ (the particles have moved)
+  restart_check("", "sph/quintic/viscous gradient_correction mean all");
 }
 
 // adapt N S: every N steps dt becomes S times the smallest limit at the current state, the CFL

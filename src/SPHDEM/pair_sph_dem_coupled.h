@@ -61,6 +61,11 @@ class PairSPHDEMCoupled : public PairSPHQuinticViscous {
   double *mbuf;    // per-atom SPH masses, when a type overrides them
   int mbuf_n;
 
+  // the gradient correction is measured over SPH particles, not virtual DEM ones
+  bool gradient_sampled_type(int itype) const override
+  {
+    return material_set[itype] != 0 && !virt[itype];
+  }
   void allocate_coupled();
   void select_pairs() override;
   void filter_lists();

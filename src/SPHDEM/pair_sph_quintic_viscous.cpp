@@ -25,6 +25,7 @@
 #include "physics/sphdem_sph_stress.h"
 #include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
+#include "sphdem_repro_sum.h"
 
 #include <cmath>
 #include <cstring>
@@ -37,7 +38,8 @@ using SPHDEM::Values;
 namespace {
 // COMM_WALLMU: the Shepard sums of the boundary viscosity (reverse), then mu_eff and the
 // stress record of every atom (forward)
-enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2, COMM_WALLMU = 3 };
+// COMM_GSUM: the gradient correction's T_i (reverse, once at its measurement)
+enum { COMM_EPS = 0, COMM_BSUM = 1, COMM_VEFF = 2, COMM_WALLMU = 3, COMM_GSUM = 4 };
 // a row of a contiguous LAMMPS n x 3 array (x, v, f), as the OPENMP package's dbl3_t
 struct vec3 {
   double x, y, z;
@@ -56,6 +58,7 @@ PairSPHQuinticViscous::PairSPHQuinticViscous(LAMMPS *lmp) :
     pair_off(nullptr), pair_cnt(nullptr), pair_j(nullptr), pair_w(nullptr)
 {
   gvec[0] = gvec[1] = gvec[2] = 0.0;
+  gc_groupbit = gc_needed = 0;
   diff_delta = art_eps = art_dp = 0.0;
   rart = nullptr;
   tic = 0;
@@ -147,6 +150,9 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
   repulsion.set(0.0, 0.0);
   gvec[0] = gvec[1] = gvec[2] = 0.0;
   ordered = 0;
+  gc_group.clear();
+  gscale.clear();
+  gc_needed = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "reproducible") == 0) {
@@ -274,6 +280,24 @@ void PairSPHQuinticViscous::settings(int narg, char **arg)
                    "Pair_style sph/quintic/viscous repulsion r0 must be > 0, got {}", r0);
       repulsion.set(D, r0);
       iarg += 4;
+    } else if (strcmp(arg[iarg], "gradient_correction") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous gradient_correction", error);
+      if (strcmp(arg[iarg + 1], "none") == 0) {
+        gc_group.clear();
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "mean") == 0) {
+        if (iarg + 3 > narg)
+          utils::missing_cmd_args(
+              FLERR, "pair_style sph/quintic/viscous gradient_correction mean group-ID", error);
+        gc_group = arg[iarg + 2];
+        iarg += 3;
+      } else {
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair_style sph/quintic/viscous gradient_correction {}: use none or "
+                   "mean group-ID",
+                   arg[iarg + 1]);
+      }
     } else if (strcmp(arg[iarg], "gravity") == 0) {
       if (iarg + 4 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/quintic/viscous gravity", error);
@@ -408,6 +432,8 @@ void PairSPHQuinticViscous::coeff(int narg, char **arg)
     }
   }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (no I <= J pair)");
+  // new coefficients: the gradient correction is measured again at the next run
+  gc_needed = 1;
 }
 
 void PairSPHQuinticViscous::set_material(int i, double rho0, double c0,
@@ -481,6 +507,20 @@ void PairSPHQuinticViscous::init_style()
             bnd_linear ? SPHDEM::AdamiMovingSolid::NSUM + SPHDEM::AdamiMovingSolid::NSOLID
                        : SPHDEM::AdamiBoundary::NSUM);
   }
+  gc_groupbit = 0;
+  if (!gc_group.empty()) {
+    const int igroup = group->find(gc_group);
+    if (igroup < 0)
+      error->all(FLERR,
+                 "Pair sph/quintic/viscous gradient_correction mean: group {} does not exist",
+                 gc_group);
+    gc_groupbit = group->bitmask[igroup];
+    comm_reverse = MAX(comm_reverse, 1);
+    if ((int) gscale.size() != atom->ntypes + 1) {
+      gscale.assign(atom->ntypes + 1, 0.0);
+      gc_needed = 1;
+    }
+  }
   rep_groupbit = 0;
   if (!rep_group.empty()) {
     const int igroup = group->find(rep_group);
@@ -538,6 +578,10 @@ double PairSPHQuinticViscous::init_one(int i, int j)
   hcoeff[j][i] = hcoeff[i][j];
   const int n = atom->ntypes + 1;
   kern[(size_t) i * n + j].set(hcoeff[i][j], domain->dimension);
+  // gradient_correction mean: the measured scale (the measurement itself sees the paper's kernel)
+  if (!gc_group.empty() && !gc_needed && (int) gscale.size() > MAX(i, j))
+    kern[(size_t) i * n + j].scale_gradient(
+        SPHDEM::GradientMoment::pair_scale(gscale[i], gscale[j]));
   kern[(size_t) j * n + i] = kern[(size_t) i * n + j];
   diffc[(size_t) i * n + j] = diffc[(size_t) j * n + i] =
       2.0 * diff_delta * hcoeff[i][j] * 0.5 * (eos[i].c0 + eos[j].c0);
@@ -672,6 +716,112 @@ void PairSPHQuinticViscous::prepare_step(int nthreads)
   nthr_alloc = MAX(nthr_alloc, nthreads);
   grow_peratom();
   select_pairs();
+  if (gc_groupbit && gc_needed) measure_gradient_scale();
+}
+
+/* ----------------------------------------------------------------------
+   gradient_correction mean: T_i (sphdem_kernel_quintic.h, GradientMoment) of every atom over
+   the SPH pairs, with the unscaled kernels; its sum per type over the owned atoms of the group
+   (boundary adami particles and the types gradient_sampled_type() leaves out excepted), summed
+   over the ranks in an order-independent way (sphdem_repro_sum.h), so that c is the same on any
+   number of ranks wherever T_i is (reproducible yes); then c_a and the scaled kernels
+------------------------------------------------------------------------- */
+
+void PairSPHQuinticViscous::measure_gradient_scale()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  const double *const rho = atom->rho;
+  const double *const mass = atom->mass;
+  const int nt = atom->ntypes;
+  const int ntp1 = nt + 1;
+  const int order = pair_order();
+  gc_sum.assign(nall, 0.0);
+  auto volume = [&](int k) {
+    return (pmass ? pmass[k] : mass[type[k]]) / rho[k];
+  };
+  for (int ii = 0; ii < lv.inum; ii++) {
+    const int i = lv.ilist[ii];
+    const int *const jlist = lv.firstneigh[i];
+    const int jnum = lv.numneigh[i];
+    const QuinticKernel *const Ki = kern.data() + (size_t) type[i] * ntp1;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const QuinticKernel &k = Ki[type[j]];
+      if (rsq >= k.cutsq) continue;
+      const double g = SPHDEM::GradientMoment::term(rsq, k.dW_over_r(sqrt(rsq)));
+      gc_sum[i] += volume(j) * g;
+      if (order == SPHDEM::HALF_NEWTON_ON || (order == SPHDEM::HALF_NEWTON_OFF && j < nlocal))
+        gc_sum[j] += volume(i) * g;
+    }
+  }
+  if (order == SPHDEM::HALF_NEWTON_ON) {
+    comm_stage = COMM_GSUM;
+    comm->reverse_comm(this);
+  }
+
+  auto sampled = [&](int i) {
+    return (mask[i] & gc_groupbit) && !(bnd_groupbit && (mask[i] & bnd_groupbit)) &&
+        gradient_sampled_type(type[i]);
+  };
+  std::vector<double> bound(ntp1, 0.0), cnt(ntp1, 0.0), all(ntp1);
+  for (int i = 0; i < nlocal; i++)
+    if (sampled(i)) {
+      bound[type[i]] = MAX(bound[type[i]], fabs(gc_sum[i]));
+      cnt[type[i]] += 1.0;
+    }
+  MPI_Allreduce(bound.data(), all.data(), ntp1, MPI_DOUBLE, MPI_MAX, world);
+  bound = all;
+  MPI_Allreduce(cnt.data(), all.data(), ntp1, MPI_DOUBLE, MPI_SUM, world);
+  cnt = all;
+  std::vector<SPHDEM::ReproSum> rs(ntp1);
+  for (int t = 1; t <= nt; t++) rs[t].setup(bound[t], cnt[t]);
+  std::vector<double> fold(2 * ntp1, 0.0), folds(2 * ntp1);
+  for (int i = 0; i < nlocal; i++)
+    if (sampled(i)) rs[type[i]].add(gc_sum[i], &fold[2 * type[i]]);
+  MPI_Allreduce(fold.data(), folds.data(), 2 * ntp1, MPI_DOUBLE, MPI_SUM, world);
+
+  gscale.assign(ntp1, 0.0);
+  bool any = false;
+  for (int t = 1; t <= nt; t++) {
+    const double tsum = SPHDEM::ReproSum::total(&folds[2 * t]);
+    gscale[t] = SPHDEM::GradientMoment::type_scale(dim, cnt[t], tsum);
+    if (gscale[t] > 0.0) {
+      any = true;
+      if (comm->me == 0)
+        utils::logmesg(lmp,
+                       "  gradient correction: type {} c = {:.9f} (tr M/d - 1 = {:+.4e}) over {} "
+                       "particles of group {}\n",
+                       t, gscale[t], 1.0 / gscale[t] - 1.0, (bigint) cnt[t], gc_group);
+    }
+  }
+  if (!any)
+    error->all(FLERR,
+               "Pair sph/quintic/viscous gradient_correction mean: group {} has no SPH particle "
+               "to measure (fluid or material types, not boundary adami particles)",
+               gc_group);
+  gc_needed = 0;
+  gc_sum.clear();
+  gc_sum.shrink_to_fit();
+  apply_gradient_scale();
+}
+
+// the kernels of init_one(), their gradients scaled by c_ab (they were unscaled at the
+// measurement)
+void PairSPHQuinticViscous::apply_gradient_scale()
+{
+  const int ntp1 = atom->ntypes + 1;
+  for (int i = 1; i < ntp1; i++)
+    for (int j = 1; j < ntp1; j++)
+      kern[(size_t) i * ntp1 + j].scale_gradient(
+          SPHDEM::GradientMoment::pair_scale(gscale[i], gscale[j]));
 }
 
 int PairSPHQuinticViscous::pass_size(const Pass &p) const
@@ -1575,6 +1725,10 @@ void PairSPHQuinticViscous::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_GSUM) {
+    for (int i = first; i < first + n; i++) buf[m++] = gc_sum[i];
+    return m;
+  }
   if (comm_stage == COMM_WALLMU) {
     const int NS = nsum_boundary();
     for (int i = first; i < first + n; i++) {
@@ -1596,6 +1750,10 @@ int PairSPHQuinticViscous::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHQuinticViscous::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_GSUM) {
+    for (int k = 0; k < n; k++) gc_sum[list_[k]] += buf[m++];
+    return;
+  }
   if (comm_stage == COMM_WALLMU) {
     const int NS = nsum_boundary();
     for (int k = 0; k < n; k++) {
@@ -1693,6 +1851,11 @@ void PairSPHQuinticViscous::write_restart_settings(FILE *fp)
   fwrite(dvals, sizeof(double), 11, fp);
   write_string(bnd_group);
   write_string(rep_group);
+  // gradient_correction: the group, whether it is still to be measured, and c_a per type
+  write_string(gc_group);
+  const int ng[2] = {gc_needed, (int) gscale.size()};
+  fwrite(ng, sizeof(int), 2, fp);
+  if (ng[1] > 0) fwrite(gscale.data(), sizeof(double), ng[1], fp);
 }
 
 void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
@@ -1731,6 +1894,16 @@ void PairSPHQuinticViscous::read_restart_settings(FILE *fp)
   tic = dvals[10] != 0.0 ? 1 : 0;
   bnd_group = read_string();
   rep_group = read_string();
+  gc_group = read_string();
+  int ng[2] = {1, 0};
+  if (me == 0) utils::sfread(FLERR, ng, sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(ng, 2, MPI_INT, 0, world);
+  gc_needed = ng[0];
+  gscale.assign(ng[1], 0.0);
+  if (ng[1] > 0) {
+    if (me == 0) utils::sfread(FLERR, gscale.data(), sizeof(double), ng[1], fp, nullptr, error);
+    MPI_Bcast(gscale.data(), ng[1], MPI_DOUBLE, 0, world);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1739,6 +1912,10 @@ void *PairSPHQuinticViscous::extract(const char *str, int &dimension)
 {
   dimension = 2;
   if (strcmp(str, "h") == 0) return (void *) hcoeff;
+  // gradient_correction mean: c_a per type (0: not measured), once measured
+  dimension = 1;
+  if (strcmp(str, "gradient_scale") == 0)
+    return (gscale.empty() || gc_needed) ? nullptr : (void *) gscale.data();
   dimension = 0;
   if (strcmp(str, "trace") == 0) return (void *) &trace_factor;
   return nullptr;

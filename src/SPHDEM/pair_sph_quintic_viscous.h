@@ -156,6 +156,18 @@ class PairSPHQuinticViscous : public Pair, public SPHDEMPasses {
   int tic;
   std::vector<double> wdpinv;
   double *rart;
+  // gradient_correction mean group-ID: the kernel gradient of each type pair scaled by c_ab of
+  // sphdem_kernel_quintic.h (GradientMoment), measured over the group at the first compute of
+  // the first run (gc_needed) and kept for later runs and in restart files; gscale[a] = c_a (0:
+  // not measured)
+  std::string gc_group;    // empty: off (the paper's kernel gradient)
+  int gc_groupbit, gc_needed;
+  std::vector<double> gscale;
+  std::vector<double> gc_sum;    // per atom (local + ghost): T_i, during the measurement
+  void measure_gradient_scale();
+  void apply_gradient_scale();
+  // the types whose particles the measurement takes (here every type with a material)
+  virtual bool gradient_sampled_type(int itype) const { return material_set[itype] != 0; }
   int comm_stage;     // which array pack_*_comm moves
   int layout_have;    // which per-atom arrays grow_peratom() made (options, threads)
 

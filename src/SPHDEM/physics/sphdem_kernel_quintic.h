@@ -93,6 +93,49 @@ struct QuinticKernel {
 
   inline double W(double r) const { return wfac * w(r * hinv); }
   inline double dW_over_r(double r) const { return gfac * dw_over_R(r * hinv); }
+  // scale the kernel gradient by s (the gradient correction below); W is unchanged
+  void scale_gradient(double s) { gfac *= s; }
+};
+
+/* ----------------------------------------------------------------------
+   Gradient correction, mean form (SPHDEM extension; pair_style keyword gradient_correction,
+   not in KAU13 or MODEL.md).
+   Every SPH sum of the package differentiates through grad_i W_ij = x_ij (1/r) dW/dr. On a
+   particle arrangement the first moment of that gradient,
+     M_i = sum_j V_j x_ji (x) x_ji (-(1/r) dW/dr)(r_ij),    x_ji = x_j - x_i, V_j = m_j / rho_j,
+   is the factor by which the discrete gradient of a linear field (and the Morris Laplacian of a
+   quadratic one) differs from the exact one: grad f ~ M . grad f, lap f ~ M : grad grad f. The
+   integral is the identity, but the lattice sum is not, and the difference does not vanish as
+   the resolution rises at a fixed h / dx: tr M / d - 1 = +7.954e-4 on a square lattice and
+   -4.13e-4 on a hexagonal one at h = dx (2D quintic), -2.1% on average for a square lattice
+   disordered by +-0.25 dx. That is a viscosity error of the same size that no resolution
+   removes (issue 21: the Poiseuille error floor near 2.5e-4).
+   The mean form scales the kernel gradient of type pair (a, b) by
+     c_ab = (c_a + c_b) / 2,   c_a = d N_a / sum_{i of type a} T_i,   T_i = tr M_i      (A)
+   over the N_a particles of type a in the chosen group, measured once on the arrangement at
+   the start of the first run (c_b = c_a where type b has no particle in the group, 1 where
+   neither has). One factor per pair keeps every pair force antisymmetric, so momentum stays
+   conserved; the sums then reproduce a linear gradient exactly on a uniform lattice, and on
+   average on a disordered one. The per-particle form M_i^-1 (Bonet & Lok 1999) corrects each
+   particle but breaks the antisymmetry; it is not this.
+   Units: T_i is dimensionless; the term of one pair is V_j r^2 (-(1/r) dW/dr).
+------------------------------------------------------------------------- */
+struct GradientMoment {
+  // the pair's term of T_i, without V_j: r^2 (-(1/r) dW/dr), with rsq = r^2
+  static inline double term(double rsq, double dW_over_r) { return -rsq * dW_over_r; }
+  // c_a of eq. (A) from the count n and the sum of T_i (0: no particle, not measured)
+  static double type_scale(int dim, double n, double tsum)
+  {
+    return (n > 0.0 && tsum > 0.0) ? dim * n / tsum : 0.0;
+  }
+  // c_ab of eq. (A): the mean of the measured type scales (0: not measured)
+  static double pair_scale(double ca, double cb)
+  {
+    if (ca > 0.0 && cb > 0.0) return 0.5 * (ca + cb);
+    if (ca > 0.0) return ca;
+    if (cb > 0.0) return cb;
+    return 1.0;
+  }
 };
 
 }    // namespace SPHDEM
