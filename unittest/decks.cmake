@@ -60,6 +60,44 @@ foreach(flow poiseuille couette)
     FIXTURES_REQUIRED "${flow}_paper_N20_np1;${flow}_paper_N40_np1")
 endforeach()
 
+# The kernel's lattice-sum error (pair_style gradient_correction, issue 21): at the derived step
+# (dtfac 2.3, t = 0.1 s, Morris viscosity, Adami walls) the paper's kernel gradient floors
+# between N = 80 and 160 (error 2.8e-4 -> 2.5e-4, order 0.15: the viscosity of the square lattice
+# is 8e-4 high at h = dx); with gradient_correction mean the error keeps converging (order 1.5)
+# to 1.33e-4 at N = 160, below RHEO interface/reconstruct's 1.6e-4 at N = 80
+foreach(gc none mean)
+  foreach(N 80 160)
+    if(gc STREQUAL "mean" AND N EQUAL 80)
+      set(_nps 1 2)
+      set(_cmp COMPARE final.dump COMPARE_COLS x,y,vx,c_pa)
+    else()
+      set(_nps 1)
+      set(_cmp)
+    endif()
+    sphdem_deck_test(NAME poiseuille_gc_${gc}_N${N} DIR examples/poiseuille INPUT in.poiseuille
+      VARS N ${N} visc morris bnd adami dtfac 2.3 tend 0.1 gc ${gc} NPS ${_nps} ${_cmp}
+      LABELS sph)
+  endforeach()
+endforeach()
+add_test(NAME deck.poiseuille_gc_mean.order
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/poiseuille/convergence.py
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_gc_mean_N80_np1/final.dump 80
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_gc_mean_N160_np1/final.dump 160
+          --flow poiseuille --dtfac 2.3 --min-order 1.2 --max-fine-error 1.6e-4)
+add_test(NAME deck.poiseuille_gc_none.floor
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/poiseuille/convergence.py
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_gc_none_N80_np1/final.dump 80
+          ${CMAKE_BINARY_DIR}/decks/poiseuille_gc_none_N160_np1/final.dump 160
+          --flow poiseuille --dtfac 2.3 --max-order 0.5)
+foreach(gc none mean)
+  set(_t deck.poiseuille_gc_mean.order)
+  if(gc STREQUAL "none")
+    set(_t deck.poiseuille_gc_none.floor)
+  endif()
+  set_tests_properties(${_t} PROPERTIES LABELS "deck;sph"
+    FIXTURES_REQUIRED "poiseuille_gc_${gc}_N80_np1;poiseuille_gc_${gc}_N160_np1")
+endforeach()
+
 # Hydrostatic column: interior -dp/dy, wall pressure and extrapolated bottom pressure each
 # within 2% of rho0 g (H), with extrapolated walls. (The paper's walls with repulsion hold the
 # column too, but their near-wall motion is chaotic: 1 and 2 ranks differ by 3% in the

@@ -73,11 +73,16 @@ CONFIGS = [
     ('ours', 'morris/adami', ['poiseuille', 'couette'], 2, 1),   # + Adami boundary pass
     # at 2.3 x the rule: 0.88 of the derived viscous limit with the Adami walls (issue 21)
     ('ours', 'morris-dt2.3/adami', ['poiseuille', 'couette'], 2, 2.3),
+    # the same with pair_style gradient_correction mean (README.md: the kernel's lattice-sum
+    # error, the floor of the series above); the 6th field adds resolutions to a full run
+    ('ours', 'morris-dt2.3-gc/adami', ['poiseuille', 'couette'], 2, 2.3, [144, 160]),
     ('ours', 'full', ['tg'], 2, 1),
     ('ours', 'morris', ['tg'], 1, 1),
     # at 2.3 x the rule, 0.23 dx^2/nu: 0.88 of the derived viscous limit (fix sph/predcorr
     # limits derived; issue 21), which the deck then checks
-    ('ours', 'full-dt2.3', ['tg'], 2, 2.3),
+    ('ours', 'full-dt2.3', ['tg'], 2, 2.3, [256]),
+    ('ours', 'full-dt2.3-gc', ['tg'], 2, 2.3, [256]),
+    ('ours', 'morris-dt2.3', ['tg'], 1, 2.3),
     ('sph', 'taitwater/morris', ['poiseuille', 'couette', 'tg'], 1, 1),   # one pair loop
     ('sph', 'taitwater/morris-dt2', ['poiseuille', 'couette', 'tg'], 1, 2),
     # compute rheo/grad in initial_integrate and in pre_force (2), compute rheo/kernel
@@ -183,8 +188,11 @@ def deck_and_vars(code, option, problem, N, tend, dtfac):
         deck = {'poiseuille': 'poiseuille/in.poiseuille', 'couette': 'couette/in.couette',
                 'tg': 'taylor_green/in.taylor_green'}[problem]
         visc, _, bnd = option.partition('/')
-        visc = visc.split('-')[0]
+        tags = visc.split('-')
+        visc = tags[0]
         v = ['N', str(N), 'visc', visc, 'tend', repr(tend)]
+        if 'gc' in tags:
+            v += ['gc', 'mean']
         if dtfac != 1:
             v += ['dtfac', repr(dtfac)]
             dt *= dtfac
@@ -270,7 +278,7 @@ def plot(rows, path):
               'quintic': 'x', 'quintic-dt4': '*', 'quintic-iface': '+', 'quintic-iface-dt4': 'P'}
     for ax, prob in zip(axes[0], probs):
         pts = []
-        for code, opt, plist, _, _ in CONFIGS:
+        for code, opt, plist, *_ in CONFIGS:
             rr = sorted((r for r in rows if r['problem'] == prob and r['code'] == code and r['option'] == opt),
                         key=lambda r: r['N'])
             if not rr:
@@ -389,13 +397,14 @@ def main():
     os.makedirs(a.out, exist_ok=True)
 
     rows = []
-    for code, opt, plist, passes, dtfac in CONFIGS:
+    for code, opt, plist, passes, dtfac, *extra in CONFIGS:
         if only and code not in only and f'{code}/{opt}' not in only:
             continue
         for prob in plist:
             if prob not in probs:
                 continue
-            for N in PROBLEMS[prob]['Ns'][:nres]:
+            Ns = PROBLEMS[prob]['Ns'] + (extra[0] if extra and nres is None else [])
+            for N in Ns[:nres]:
                 res = [run_one(lmp, code, opt, prob, N, dtfac, k, a.out, a.timeout, a.reuse)
                        for k in range(reps)]
                 med = lambda q: statistics.median(r[q] for r in res)
