@@ -40,6 +40,18 @@ add_test(NAME deck.hydrofracture.reduced
 set_tests_properties(deck.hydrofracture.reduced PROPERTIES LABELS "deck;coupled;hydrofracture"
   ENVIRONMENT "${SPHDEM_TEST_ENV}" PROCESSORS 2 TIMEOUT 900)
 
+# the seal's corner guard (-var tipcut, issue 21): the one run of the adaptive sweep that a fluid
+# particle left through a reflex corner of the seal's union (fix wall/region ERROR without the
+# guard) breaks through with it, the crack starting at the notch after the pump
+add_test(NAME deck.hydrofracture.corner_guard
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/hydrofracture/sweep.py --mus 0.01 --seeds 1 --jobs 1
+          --var adapt 0.8 --var tipcut 0.1
+          --lmp ${CMAKE_BINARY_DIR}/lmp --out ${CMAKE_BINARY_DIR}/decks/hydrofracture_corner_guard
+          --check-physics)
+set_tests_properties(deck.hydrofracture.corner_guard PROPERTIES
+  LABELS "deck;coupled;hydrofracture" ENVIRONMENT "${SPHDEM_TEST_ENV}" TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "stopped with an ERROR")
+
 # the hydrofracture analysis on a synthetic run (no LAMMPS): crack length, opening and aspect
 # ratio of a known straight crack, measured from the pump start (not from step 0, which would
 # count the confinement stage's lateral compression as crack closure)
