@@ -18,6 +18,22 @@ sphdem_deck_test(NAME taylor_green_adapt DIR examples/taylor_green INPUT in.tayl
   CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3 --tol 0.02
         --step-change 2.0
   LABELS sph)
+# 3D (issue 20): the decaying ABC flow in a periodic cube (in.abc_3d, an exact solution at any Re,
+# every velocity component varying along its own axis): KE decay rate against 2 nu k^2. Measured
+# 1.69% at N = 16 and 0.70% at N = 24 (second order: 1.69% / 2.25 = 0.75%), 0.35% at N = 32 (not a
+# test: 13 s); the bounds are 1.5 and 1.4 times the measured values, 1 and 2 ranks alike
+foreach(N 16 24)
+  if(N EQUAL 16)
+    set(_tol 0.025)
+  else()
+    set(_tol 0.01)
+  endif()
+  sphdem_deck_test(NAME abc_3d_N${N} DIR examples/taylor_green INPUT in.abc_3d
+    VARS N ${N} COMPARE final.dump
+    CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3
+          --rate-factor 2 --tol ${_tol}
+    LABELS sph)
+endforeach()
 # the arrangement metric (arrangement.py): zero on the lattice (its kernel moment is m0 I), growing
 # with the deck's disorder f
 add_test(NAME deck.taylor_green.arrangement
