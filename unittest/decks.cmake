@@ -114,6 +114,15 @@ foreach(gc none mean)
     FIXTURES_REQUIRED "poiseuille_gc_${gc}_N80_np1;poiseuille_gc_${gc}_N160_np1")
 endforeach()
 
+# 3D (issue 20): Hagen-Poiseuille start-up in a round pipe with Adami walls on the curved boundary
+# (in.pipe_3d) against the Bessel series, at the area-equivalent radius: L2 error of the axial
+# velocity 1.16% at N = 16 (the paper's walls: 17.7%); the error does not converge on the cubic
+# lattice's staircase wall (README), so the test bounds the level (2%), not an order
+sphdem_deck_test(NAME pipe_3d_N16 DIR examples/poiseuille INPUT in.pipe_3d VARS N 16
+  COMPARE final.dump COMPARE_COLS x,y,z,vz
+  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_pipe.py final.dump 16 --tol 0.02
+  LABELS sph)
+
 # Hydrostatic column: interior -dp/dy, wall pressure and extrapolated bottom pressure each
 # within 2% of rho0 g (H), with extrapolated walls. (The paper's walls with repulsion hold the
 # column too, but their near-wall motion is chaotic: 1 and 2 ranks differ by 3% in the
