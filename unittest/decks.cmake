@@ -115,13 +115,27 @@ foreach(gc none mean)
 endforeach()
 
 # 3D (issue 20): Hagen-Poiseuille start-up in a round pipe with Adami walls on the curved boundary
-# (in.pipe_3d) against the Bessel series, at the area-equivalent radius: L2 error of the axial
-# velocity 1.16% at N = 16 (the paper's walls: 17.7%); the error does not converge on the cubic
-# lattice's staircase wall (README), so the test bounds the level (2%), not an order
-sphdem_deck_test(NAME pipe_3d_N16 DIR examples/poiseuille INPUT in.pipe_3d VARS N 16
-  COMPARE final.dump COMPARE_COLS x,y,z,vz
-  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_pipe.py final.dump 16 --tol 0.02
-  LABELS sph)
+# (in.pipe_3d, fluid and walls on concentric rings) against the Bessel series: L2 error of the
+# axial velocity 1.07% at N = 16 and 0.49% at N = 24 (order 1.95; 2.07 up to N = 48, README); the
+# bounds are 1.5 times the measured errors and order 1.7
+foreach(N 16 24)
+  if(N EQUAL 16)
+    set(_nps 1 2)
+    set(_cmp COMPARE final.dump COMPARE_COLS x,y,z,vz)
+    set(_chk --tol 0.016)
+  else()
+    set(_nps 1)
+    set(_cmp)
+    set(_chk --tol 0.0075 --coarse ${CMAKE_BINARY_DIR}/decks/pipe_3d_N16_np1/final.dump 16
+             --min-order 1.7)
+  endif()
+  sphdem_deck_test(NAME pipe_3d_N${N} DIR examples/poiseuille INPUT in.pipe_3d VARS N ${N}
+    NPS ${_nps} ${_cmp}
+    CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_pipe.py final.dump ${N} ${_chk}
+    LABELS sph)
+endforeach()
+set_tests_properties(deck.pipe_3d_N24.np1.check PROPERTIES FIXTURES_REQUIRED
+  "pipe_3d_N24_np1;pipe_3d_N16_np1")
 
 # Hydrostatic column: interior -dp/dy, wall pressure and extrapolated bottom pressure each
 # within 2% of rho0 g (H), with extrapolated walls. (The paper's walls with repulsion hold the

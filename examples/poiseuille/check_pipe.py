@@ -10,10 +10,11 @@ The exact axial velocity of a pipe of radius R started from rest by a body force
     u(r, t) = G R^2 / (4 nu) [1 - (r/R)^2 - 8 sum_n J0(l_n r/R) / (l_n^3 J1(l_n)) exp(-l_n^2 nu t / R^2)]
 
 with l_n the zeros of J0 (200 terms). The run's time is its last step times the deck's step,
-dt = dtfac 0.1 (D/N)^2/nu. The pipe's radius R is the area-equivalent radius of the discrete
-pipe, R = dx sqrt(n/pi) with n the fluid particles per layer (the cross-section they fill; the
-lattice cut at D/2 fills 1-4% more or less than pi D^2/4, and the flow rate goes as R^4), or
-with --radius nominal D/2. Two measures, independent of each other: the relative L2 error of
+dt = dtfac 0.1 (D/N)^2/nu. The pipe's radius R is D/2 (--radius nominal, the default: the ring
+arrangement, whose wall is that circle), or for the cubic arrangement (-var arr cubic) the
+area-equivalent radius of the discrete pipe, R = dx sqrt(n/pi) with n the fluid particles per
+layer (--radius area: the lattice cut at D/2 fills 1-4% more or less than pi D^2/4, and the flow
+rate goes as R^4). Two measures, independent of each other: the relative L2 error of
 the fluid particles' vz against u(r_i, t), and the relative error of the mean velocity (the flow
 rate per area) against the series' mean over the particles. The transverse velocities vx, vy
 must stay below 1e-3 of the axial scale. --tol bounds the L2 error; --coarse with --min-order
@@ -67,7 +68,7 @@ def main():
     ap.add_argument('--tol', type=float, default=None)
     ap.add_argument('--coarse', nargs=2, metavar=('DUMP', 'NC'), default=None)
     ap.add_argument('--min-order', type=float, default=None)
-    ap.add_argument('--radius', choices=['area', 'nominal'], default='area')
+    ap.add_argument('--radius', choices=['nominal', 'area'], default='nominal')
     a = ap.parse_args()
     e = errors(a.dump, a.N, a)
     print(f'pipe N = {a.N}: {e["n"]} fluid particles at t = {e["t"]:.5g} s, R = {e["R"] / (0.5 * a.D):.5f} D/2 '
