@@ -161,6 +161,18 @@ sphdem_deck_test(NAME couette_lid_nve DIR examples/couette INPUT in.couette
 sphdem_deck_test(NAME lattice_elastic DIR examples/lattice_elastic INPUT in.lattice_elastic
   CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_elastic/check_elastic.py elastic.dat --tol 0.01
   LABELS dem)
+# 3D (issue 20): the bonded fcc lattice under homogeneous strain (in.fcc_3d): C11, C12, C44 on the
+# cubic axes and C'11, C'12, C'66 on [111] axes against 2K/a, K/a and their rotations, each from
+# the virial and from the bond energy; measured within 1.6e-10, bound 1e-6 (the strain is 1e-5, so
+# the nonlinear terms are 1e-10); 1 and 2 ranks
+foreach(o 100 111)
+  foreach(m uniaxial shear)
+    sphdem_deck_test(NAME fcc_3d_${o}_${m} DIR examples/lattice_elastic INPUT in.fcc_3d
+      VARS orient ${o} mode ${m}
+      CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_elastic/check_fcc.py . --tol 1e-6
+      LABELS dem)
+  endforeach()
+endforeach()
 # P-wave speed of the lattice within 3%
 sphdem_deck_test(NAME lattice_pwave DIR examples/lattice_pwave INPUT in.lattice_pwave NPS 1
   CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_pwave/check_pwave.py mode.dat pwave_theory.dat --tol 0.03
