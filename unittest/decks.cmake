@@ -304,6 +304,12 @@ sphdem_deck_test(NAME packing DIR examples/packing INPUT in.packing NPS 1
   CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing_stats.dat
   LABELS dem)
 
+# the 3D packing generator (issue 20): spheres jammed and relaxed, coordination within 10% of the
+# isostatic 6 (measured 6.27, seed 2013; 6.43 and 6.49 for seeds 1 and 2), walls balanced
+sphdem_deck_test(NAME packing_3d DIR examples/packing INPUT in.packing_3d NPS 1
+  CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing3d_stats.dat --dim 3
+  LABELS dem)
+
 # the packings the application decks read as data (issue 17): jammed (z >= 4 among the interior
 # non-rattlers), relaxed (net force rms < 5% of the mean contact force), at rest; and the check
 # itself on synthetic packings with known verdicts
