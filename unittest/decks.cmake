@@ -310,6 +310,15 @@ sphdem_deck_test(NAME packing_3d DIR examples/packing INPUT in.packing_3d NPS 1
   CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing3d_stats.dat --dim 3
   LABELS dem)
 
+# ... and its bonded packing under a static uniaxial stretch (in.calibrate_3d): 0 < E < the affine
+# estimate Z phi K/(2 pi d), 0 < nu < 1/2, the held strips in balance (measured E/E_aff 0.437,
+# nu 0.385)
+sphdem_deck_test(NAME calibrate_3d DIR examples/packing INPUT in.calibrate_3d NPS 1
+  VARS data ${CMAKE_BINARY_DIR}/decks/packing_3d_np1/packing3d.data
+  CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_calib3d.py . --check
+  LABELS dem)
+set_tests_properties(deck.calibrate_3d.np1 PROPERTIES FIXTURES_REQUIRED packing_3d_np1)
+
 # the packings the application decks read as data (issue 17): jammed (z >= 4 among the interior
 # non-rattlers), relaxed (net force rms < 5% of the mean contact force), at rest; and the check
 # itself on synthetic packings with known verdicts
