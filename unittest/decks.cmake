@@ -34,6 +34,20 @@ foreach(N 16 24)
           --rate-factor 2 --tol ${_tol}
     LABELS sph)
 endforeach()
+# 3D (issue 20): the fluid's viscous stress in a periodic cube under fix deform (in.deform_3d),
+# plane strain (4 mu erate) and axisymmetric extension (3 mu erate), from the virial and from the
+# SPH strain rate: within 0.15% with the paper's kernel (the cubic lattice's moment, 1.0e-3, at
+# every N; bound 0.5%), within 1.1e-5 with gradient_correction mean (bound 1e-4)
+foreach(m plane axi)
+  sphdem_deck_test(NAME deform_3d_${m} DIR examples/pure_shear INPUT in.deform_3d
+    VARS mode ${m} NPS 1
+    CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/check_deform_3d.py . --tol 0.005
+    LABELS sph)
+  sphdem_deck_test(NAME deform_3d_${m}_gc DIR examples/pure_shear INPUT in.deform_3d
+    VARS mode ${m} gc mean NPS 1
+    CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/check_deform_3d.py . --tol 1e-4
+    LABELS sph)
+endforeach()
 # the arrangement metric (arrangement.py): zero on the lattice (its kernel moment is m0 I), growing
 # with the deck's disorder f
 add_test(NAME deck.taylor_green.arrangement
