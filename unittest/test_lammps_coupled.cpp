@@ -3,6 +3,8 @@
 
 #include "lammps_fixture.h"
 
+#include "physics/sphdem_kernel_quintic.h"
+
 #include "atom.h"
 #include "force.h"
 #include "pair.h"
@@ -83,6 +85,45 @@ TEST(Coupled, MomentumDEMType)
 TEST(Coupled, MomentumDEMTypeNewtonOff)
 {
   momentum("dem 1e6 zeta 0.3", "off");
+}
+
+// gradient_correction mean in sph-dem/coupled: measured over the fluid only (the virtual DEM type
+// is not sampled, though the group holds it), so that c of the fluid is 1/m0 of the infinite
+// square lattice (the block's virtual particles fill the fluid's support as fluid would: same
+// spacing, mass and density), and the virtual type takes no factor of its own
+TEST(Coupled, GradientCorrectionSamplesTheFluidOnly)
+{
+  SPHDEM::QuinticKernel k(1.0, 2);
+  double m0 = 0.0;
+  for (int a = -10; a <= 10; a++)
+    for (int b = -10; b <= 10; b++)
+      if (a || b) m0 += -double(a) * double(a) * k.dW_over_r(std::sqrt(double(a * a + b * b)));
+  for (const char *newton : {"on", "off"}) {
+    Lammps L;
+    auto cmds = mixed_box("sph", newton);
+    for (auto &c : cmds)
+      if (c == "pair_style hybrid/overlay sph-dem/coupled dem/latticebond")
+        c = "pair_style hybrid/overlay sph-dem/coupled gradient_correction mean all "
+            "dem/latticebond";
+    L.cmds(cmds);
+    L.cmd("fix int fluid sph/predcorr check none");
+    L.cmd("run 0 post no");
+    auto *p = L.lmp->force->pair_match("^sph-dem/coupled", 0);
+    ASSERT_NE(p, nullptr);
+    int dim = -1;
+    auto *c = (double *) p->extract("gradient_scale", dim);
+    ASSERT_NE(c, nullptr);
+    EXPECT_NEAR(c[1], 1.0 / m0, 1e-12) << "newton " << newton;
+    EXPECT_EQ(c[2], 0.0) << "the virtual DEM type is not measured";
+  }
+  // a group of DEM particles only: nothing to measure
+  auto cmds = mixed_box("sph", "on");
+  for (auto &c : cmds)
+    if (c == "pair_style hybrid/overlay sph-dem/coupled dem/latticebond")
+      c = "pair_style hybrid/overlay sph-dem/coupled gradient_correction mean dem dem/latticebond";
+  cmds.push_back("run 0 post no");
+  const std::string err = SPHDEMTest::error_of(cmds);
+  EXPECT_NE(err.find("group dem has no SPH particle to measure"), std::string::npos) << err;
 }
 
 TEST(Coupled, BadInputGivesClearErrors)
