@@ -32,7 +32,7 @@ foreach(N 16 24)
     VARS N ${N} COMPARE final.dump
     CHECK ${SPHDEM_PYTHON} ${_ex}/taylor_green/check_decay.py ke.dat --nu 1e-6 --L 1e-3
           --rate-factor 2 --tol ${_tol}
-    LABELS sph)
+    LABELS sph 3d)
 endforeach()
 # 3D (issue 20): the fluid's viscous stress in a periodic cube under fix deform (in.deform_3d),
 # plane strain (4 mu erate) and axisymmetric extension (3 mu erate), from the virial and from the
@@ -42,11 +42,11 @@ foreach(m plane axi)
   sphdem_deck_test(NAME deform_3d_${m} DIR examples/pure_shear INPUT in.deform_3d
     VARS mode ${m} NPS 1
     CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/check_deform_3d.py . --tol 0.005
-    LABELS sph)
+    LABELS sph 3d)
   sphdem_deck_test(NAME deform_3d_${m}_gc DIR examples/pure_shear INPUT in.deform_3d
     VARS mode ${m} gc mean NPS 1
     CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/check_deform_3d.py . --tol 1e-4
-    LABELS sph)
+    LABELS sph 3d)
 endforeach()
 # the arrangement metric (arrangement.py): zero on the lattice (its kernel moment is m0 I), growing
 # with the deck's disorder f
@@ -146,7 +146,7 @@ foreach(N 16 24)
   sphdem_deck_test(NAME pipe_3d_N${N} DIR examples/poiseuille INPUT in.pipe_3d VARS N ${N}
     NPS ${_nps} ${_cmp}
     CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_pipe.py final.dump ${N} ${_chk}
-    LABELS sph)
+    LABELS sph 3d)
 endforeach()
 set_tests_properties(deck.pipe_3d_N24.np1.check PROPERTIES FIXTURES_REQUIRED
   "pipe_3d_N24_np1;pipe_3d_N16_np1")
@@ -184,7 +184,7 @@ foreach(o 100 111)
     sphdem_deck_test(NAME fcc_3d_${o}_${m} DIR examples/lattice_elastic INPUT in.fcc_3d
       VARS orient ${o} mode ${m}
       CHECK ${SPHDEM_PYTHON} ${_ex}/lattice_elastic/check_fcc.py . --tol 1e-6
-      LABELS dem)
+      LABELS dem 3d)
   endforeach()
 endforeach()
 # P-wave speed of the lattice within 3%
@@ -322,7 +322,7 @@ sphdem_deck_test(NAME packing DIR examples/packing INPUT in.packing NPS 1
 # isostatic 6 (measured 6.27, seed 2013; 6.43 and 6.49 for seeds 1 and 2), walls balanced
 sphdem_deck_test(NAME packing_3d DIR examples/packing INPUT in.packing_3d NPS 1
   CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_packing.py packing3d_stats.dat --dim 3
-  LABELS dem)
+  LABELS dem 3d)
 
 # ... and its bonded packing under a static uniaxial stretch (in.calibrate_3d): 0 < E < the affine
 # estimate Z phi K/(2 pi d), 0 < nu < 1/2, the held strips in balance (measured E/E_aff 0.437,
@@ -330,7 +330,7 @@ sphdem_deck_test(NAME packing_3d DIR examples/packing INPUT in.packing_3d NPS 1
 sphdem_deck_test(NAME calibrate_3d DIR examples/packing INPUT in.calibrate_3d NPS 1
   VARS data ${CMAKE_BINARY_DIR}/decks/packing_3d_np1/packing3d.data
   CHECK ${SPHDEM_PYTHON} ${_ex}/packing/check_calib3d.py . --check
-  LABELS dem)
+  LABELS dem 3d)
 set_tests_properties(deck.calibrate_3d.np1 PROPERTIES FIXTURES_REQUIRED packing_3d_np1)
 
 # the packings the application decks read as data (issue 17): jammed (z >= 4 among the interior
