@@ -54,21 +54,28 @@ sphdem_deck_test(NAME tensile_patch_monaghan DIR examples/rheology INPUT in.tens
   VARS eps 0.2 NPS 1 2
   CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_tensile.py final.dump --max-pairs 0 --max-verr 0.01
   LABELS rheology)
-# where the pressure stays positive (or near zero) the term changes nothing measurable: the
-# Poiseuille deck with artificial_stress 0.2 ends within 1e-6 of the run without it in v_x (measured
-# 3.6e-7 of the largest speed at N = 20; Couette 7.9e-9, Taylor-Green N = 64 the same decay
-# rate to 3 digits)
-sphdem_deck_test(NAME poiseuille_artificial_stress DIR examples/poiseuille INPUT in.poiseuille
-  VARS N 20 visc full bnd adami art 0.2 NPS 1
-  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow poiseuille
-        --dt 2.5e-4 --tol 0.01
-  LABELS rheology)
-add_test(NAME deck.poiseuille_artificial_stress.unchanged
-  COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-6 --cols vx
-          ${CMAKE_BINARY_DIR}/decks/poiseuille_adami_full_N20_np1/final.dump
-          ${CMAKE_BINARY_DIR}/decks/poiseuille_artificial_stress_np1/final.dump)
-set_tests_properties(deck.poiseuille_artificial_stress.unchanged PROPERTIES LABELS "deck;rheology"
-  FIXTURES_REQUIRED "poiseuille_adami_full_N20_np1;poiseuille_artificial_stress_np1")
+# where the pressure stays positive (or near zero) the two tensile remedies change nothing
+# measurable: the Poiseuille deck with either ends within 1e-6 of the run without it in v_x
+# (artificial_stress 0.2: measured 3.6e-7 of the largest speed at N = 20, Couette 7.9e-9,
+# Taylor-Green N = 64 the same decay rate to 3 digits; tensile_control yes: measured 1.5e-8)
+foreach(_rem artificial_stress tensile_control)
+  if(_rem STREQUAL "artificial_stress")
+    set(_rv art 0.2)
+  else()
+    set(_rv tic yes)
+  endif()
+  sphdem_deck_test(NAME poiseuille_${_rem} DIR examples/poiseuille INPUT in.poiseuille
+    VARS N 20 visc full bnd adami ${_rv} NPS 1
+    CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow poiseuille
+          --dt 2.5e-4 --tol 0.01
+    LABELS rheology)
+  add_test(NAME deck.poiseuille_${_rem}.unchanged
+    COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-6 --cols vx
+            ${CMAKE_BINARY_DIR}/decks/poiseuille_adami_full_N20_np1/final.dump
+            ${CMAKE_BINARY_DIR}/decks/poiseuille_${_rem}_np1/final.dump)
+  set_tests_properties(deck.poiseuille_${_rem}.unchanged PROPERTIES LABELS "deck;rheology"
+    FIXTURES_REQUIRED "poiseuille_adami_full_N20_np1;poiseuille_${_rem}_np1")
+endforeach()
 
 # Bingham (powerlaw 1 with yield tau_y m; Herschel-Bulkley for n != 1): tau_y = 0.3 of the wall
 # stress, Papanastasiou m = 2000 s, mu_max = 10 mu_ref (the unyielded core, 30% of the channel,
@@ -98,15 +105,3 @@ sphdem_deck_test(NAME tensile_patch_control DIR examples/rheology INPUT in.tensi
   VARS eps 0 tic yes ddiff 0.1 lat sq disorder 0.15 NPS 1 2
   CHECK ${SPHDEM_PYTHON} ${_ex}/rheology/check_tensile.py final.dump --max-pairs 0 --max-verr 0.02
   LABELS rheology)
-# and where the pressure stays near zero it changes nothing measurable (measured 1.5e-8)
-sphdem_deck_test(NAME poiseuille_tensile_control DIR examples/poiseuille INPUT in.poiseuille
-  VARS N 20 visc full bnd adami tic yes NPS 1
-  CHECK ${SPHDEM_PYTHON} ${_ex}/poiseuille/check_profile.py profile.dat --flow poiseuille
-        --dt 2.5e-4 --tol 0.01
-  LABELS rheology)
-add_test(NAME deck.poiseuille_tensile_control.unchanged
-  COMMAND ${SPHDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_dumps.py --rtol 1e-6 --cols vx
-          ${CMAKE_BINARY_DIR}/decks/poiseuille_adami_full_N20_np1/final.dump
-          ${CMAKE_BINARY_DIR}/decks/poiseuille_tensile_control_np1/final.dump)
-set_tests_properties(deck.poiseuille_tensile_control.unchanged PROPERTIES LABELS "deck;rheology"
-  FIXTURES_REQUIRED "poiseuille_adami_full_N20_np1;poiseuille_tensile_control_np1")
