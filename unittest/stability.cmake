@@ -38,3 +38,15 @@ add_test(NAME stability.derived_limits
 set_tests_properties(stability.derived_limits PROPERTIES
   LABELS "robustness;stability" TIMEOUT 300 PROCESSORS 2 RESOURCE_LOCK sphdem_stability
   ENVIRONMENT "${SPHDEM_TEST_ENV};PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SPHDEM_LMP=${CMAKE_BINARY_DIR}/lmp")
+
+# pair dem/latticebond limits derived (issue 21): on the free bonded lattice of in.dem_lattice
+# (mono- and polydisperse, bond damping 0, 0.3, 1) the derived limit must keep a 2000-step run
+# stable at 0.999 of it, and a run at 1.1 times it must go unstable (within 10% below the edge,
+# not above it); the same value on 2 ranks and with newton off (check_dem_derived.py, ~12 s)
+add_test(NAME stability.dem_derived
+  COMMAND ${SPHDEM_PYTHON} "${_stab_src}/check_dem_derived.py" --lmp "${CMAKE_BINARY_DIR}/lmp"
+          --out "${_stab_work}/dem_derived"
+          --mpiexec "${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 -x LAMMPS_PLUGIN_PATH")
+set_tests_properties(stability.dem_derived PROPERTIES
+  LABELS "robustness;stability" TIMEOUT 120 PROCESSORS 2
+  ENVIRONMENT "${SPHDEM_TEST_ENV}")

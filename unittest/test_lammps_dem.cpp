@@ -5,6 +5,8 @@
 #include "lammps_fixture.h"
 
 #include "atom.h"
+#include "force.h"
+#include "pair.h"
 #include "update.h"
 
 #include <gtest/gtest.h>
@@ -45,6 +47,28 @@ std::vector<std::string> two_disks(const std::string &pairstyle = "dem/latticebo
 }
 
 const double KIJ = 500.0, M = 1e-3, D0 = 1e-3;
+
+// a periodic hexagonal lattice of 12 x 7 cells (spacing 1 mm, 168 disks of diameter 1 mm and
+// mass 2e-3 kg/m), random velocities, on fix nve
+std::vector<std::string> hex_lattice(const std::string &pairstyle, const std::string &coeff)
+{
+  return {"units si",
+          "dimension 2",
+          "atom_style sphere",
+          "atom_modify map array",
+          "boundary p p p",
+          "comm_modify vel yes",
+          "lattice hex 1e-3",
+          "region box block 0 12 0 7 -0.5 0.5",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "set group all diameter 1e-3",
+          "set group all mass 2e-3",
+          "pair_style " + pairstyle,
+          "pair_coeff 1 1 " + coeff,
+          "velocity all create 1e16 4928459 dist gaussian mom yes",
+          "fix nve all nve"};
+}
 
 }    // namespace
 
@@ -132,27 +156,10 @@ TEST(DEMBond, OscillatesAtSqrt2kOverM)
 TEST(DEMLattice, ConservesMomentumAndEnergy)
 {
   Lammps L;
-  L.cmds({"units si",
-          "dimension 2",
-          "atom_style sphere",
-          "atom_modify map array",
-          "boundary p p p",
-          "lattice hex 1e-3",
-          "region box block 0 12 0 7 -0.5 0.5",
-          "create_box 1 box",
-          "create_atoms 1 box",
-          "set group all diameter 1e-3",
-          "set group all mass 2e-3",
-          "pair_style dem/latticebond",
-          "pair_coeff 1 1 1e9 0.5",
-          "velocity all create 1e16 4928459 dist gaussian mom yes",
-          "fix nve all nve",
-          "compute cp all pair dem/latticebond",
-          "variable px equal mass(all)*vcm(all,x)",
-          "variable py equal mass(all)*vcm(all,y)",
-          "variable etot equal pe+ke",
-          "thermo_style custom step pe ke",
-          "timestep 1e-7"});
+  L.cmds(hex_lattice("dem/latticebond", "1e9 0.5"));
+  L.cmds({"compute cp all pair dem/latticebond", "variable px equal mass(all)*vcm(all,x)",
+          "variable py equal mass(all)*vcm(all,y)", "variable etot equal pe+ke",
+          "thermo_style custom step pe ke", "timestep 1e-7"});
   L.cmd("run 0 post no");
   const double bonds = L.eval("c_cp[1]");
   EXPECT_EQ(bonds, 3.0 * L.atom()->natoms);    // 6 bonds per atom in a periodic hex lattice
@@ -298,6 +305,8 @@ TEST(DEMInput, BadInputGivesClearErrors)
       {base("dem/latticebond", "1e6 0.01 damp -1"), "damp must be >= 0"},
       {base("dem/latticebond", "1e6 0.01 foo 1"), "Unknown pair_coeff dem/latticebond keyword"},
       {base("dem/latticebond r0 middle", "1e6 0.01"), "r0 must be sum or initial"},
+      {base("dem/latticebond limits exact", "1e6 0.01"), "limits must be rule or derived"},
+      {base("dem/latticebond lanczos 1", "1e6 0.01"), "lanczos must be from 2 to 1000"},
       {base("dem/latticebond tolerance -1", "1e6 0.01"), "tolerance must be >= 0"},
       {base("dem/latticebond maxbond 0", "1e6 0.01"), "maxbond must be in 1..64"},
       {base("dem/latticebond bogus 1", "1e6 0.01"), "Unknown pair_style dem/latticebond keyword"},
@@ -532,4 +541,88 @@ TEST(DEMBond, TimestepCheckWarnsAboveTheDampedLimit)
   t = logged("1e6 0.01", mv, 3.0e-4);
   EXPECT_EQ(t.find("WARNING"), std::string::npos) << t;
   EXPECT_EQ(t.find("DEM limit"), std::string::npos) << t;
+}
+
+// limits derived: the DEM limit from the linearised forces (Lanczos on M^-1 K, the damping ratio
+// of its top mode), against closed forms. Two disks (k_ij = 500 N/m, m = 1e-3 kg/m): the pair
+// mode omega = sqrt(2 k_ij/m) = 1000 1/s, so 2/omega = 2e-3 s, and with one disk held (fix move
+// on it) omega = sqrt(k_ij/m); with the ratio dashpot zeta on the bond the pair mode has ratio
+// zeta: 2 (sqrt(1 + zeta^2) - zeta)/omega
+namespace {
+double dem_limit_of(Lammps &L)
+{
+  int dim = -1;
+  auto *p = (double *) L.lmp->force->pair->extract("dem_limit", dim);
+  return p ? *p : -1.0;
+}
+}    // namespace
+
+TEST(DEMBond, DerivedLimitOfTwoDisks)
+{
+  {
+    Lammps L;
+    L.cmds(two_disks("dem/latticebond limits derived", "1e6 0.01"));
+    L.cmds({"fix nve all nve", "timestep 1e-4", "run 0 post no"});
+    EXPECT_NEAR(dem_limit_of(L), 2.0e-3, 1e-9 * 2.0e-3);
+  }
+  {
+    Lammps L;
+    // damp_bonds yes: the disks touch exactly (r = r_i + r_j), where the touching pairs'
+    // dashpot switches off, so the bond's own dashpot is what damps the linearised mode
+    L.cmds(two_disks("dem/latticebond damp_bonds yes limits derived", "1e6 0.01 zeta 0.5"));
+    L.cmds({"fix nve all nve", "timestep 1e-4", "run 0 post no"});
+    const double expect = 2.0 * (std::sqrt(1.25) - 0.5) / 1000.0;
+    EXPECT_NEAR(dem_limit_of(L), expect, 1e-6 * expect);
+  }
+  {
+    Lammps L;
+    L.cmds(two_disks("dem/latticebond limits derived", "1e6 0.01"));
+    L.cmds({"group one id 2", "group held id 1", "fix nve one nve",
+            "fix mv held move linear 0 0 0 units box", "timestep 1e-4", "run 0 post no"});
+    EXPECT_NEAR(dem_limit_of(L), 2.0 / std::sqrt(KIJ / M), 1e-9 * 2.0 / std::sqrt(KIJ / M));
+  }
+  {
+    // the rule of thumb without the keyword: 0.2 sqrt(m/k_ij)
+    Lammps L;
+    L.cmds(two_disks("dem/latticebond", "1e6 0.01"));
+    L.cmds({"fix nve all nve", "timestep 1e-4", "run 0 post no"});
+    EXPECT_NEAR(dem_limit_of(L), 0.2 * std::sqrt(M / KIJ), 1e-12);
+  }
+}
+
+// a periodic hexagonal lattice (spacing a = 1 mm, nearest-neighbour bonds k_ij = k a/2 = 5e5 N/m,
+// m = 2e-3 kg/m): the dynamical matrix sum_j k_ij e e^T (1 - cos q.r_j)/m has its largest
+// eigenvalue 6 k_ij/m at q = (2 pi/a, 0), a wave vector of the 12 x 7 cell box, so the limit is
+// 2/sqrt(6 k_ij/m). With the ratio dashpot the damping is proportional to the stiffness
+// (C = (c/k_ij) K at rest), so that mode's ratio is zeta sqrt(6 k_ij/m) / sqrt(2 k_ij/m) =
+// zeta sqrt(3). The derivation changes nothing: a run with it and one without end bitwise equal
+TEST(DEMLattice, DerivedLimitOfAPeriodicHexLattice)
+{
+  auto lattice = [](const std::string &style, const std::string &coeff) {
+    auto c = hex_lattice(style, coeff);
+    c.emplace_back("timestep 1e-6");
+    return c;
+  };
+  const double omega = std::sqrt(6.0 * 5.0e5 / 2.0e-3);
+  for (const double zeta : {0.0, 0.3, 1.0}) {
+    const std::string coeff = zeta > 0.0 ? fmt::format("1e9 0.5 zeta {}", zeta) : "1e9 0.5";
+    Lammps L;
+    L.cmds(lattice("dem/latticebond damp_bonds yes limits derived", coeff));
+    L.cmd("run 0 post no");
+    const double z = zeta * std::sqrt(3.0);
+    const double expect = 2.0 * (std::sqrt(1.0 + z * z) - z) / omega;
+    EXPECT_NEAR(dem_limit_of(L), expect, 1e-4 * expect) << "zeta " << zeta;
+    EXPECT_LE(dem_limit_of(L), expect * (1.0 + 1e-9)) << "zeta " << zeta;
+  }
+  std::vector<double> xs[2];
+  for (int derived = 0; derived < 2; derived++) {
+    Lammps L;
+    L.cmds(
+        lattice(std::string("dem/latticebond damp_bonds yes") + (derived ? " limits derived" : ""),
+                "1e9 0.5 zeta 0.3"));
+    L.cmds({"run 200 post no", "run 200 post no"});
+    for (int i = 0; i < L.atom()->nlocal; i++)
+      for (int d = 0; d < 2; d++) xs[derived].push_back(L.atom()->x[i][d]);
+  }
+  EXPECT_EQ(xs[0], xs[1]);
 }

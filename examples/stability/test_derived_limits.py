@@ -10,6 +10,8 @@ Each check prints PASS or FAIL (sphdem.report); exit 1 if any fails.
 import argparse
 import math
 import os
+import re
+import subprocess
 import sys
 
 import numpy as np
@@ -178,10 +180,24 @@ def main(argv=None):
             fd = dl.verlet_dt(K, C, m, 0.02 / wmax, 4.0 / wmax) / step
             ok, bad = dl.deck_edge(lmp_exe, frozen, var, 1.0, 8.0, tmp, rounds=9, timeout=30.0,
                                    var='fdt')
+            # the same limit from pair dem/latticebond limits derived (Lanczos on the code's
+            # linearised forces, the top mode's damping ratio), printed in units of the rule
+            out = subprocess.run([lmp_exe, '-in', frozen, '-echo', 'none', '-log', 'none',
+                                  '-var', 'zeta', '0.3', '-var', 'rmin', '0.6', '-var', 'limits',
+                                  'derived', '-var', 'nstep', '10'], cwd=tmp, capture_output=True,
+                                 text=True).stdout
+            m = re.search(r'derived DEM limit .*; (\S+) times the rule of thumb', out)
+            fc = float(m.group(1)) if m else float('nan')
         print(f'DEM lattice (zeta 0.3, rmin 0.6): derived {fd:.4f} x the rule of thumb, edge '
-              f'between {ok:.4f} and {bad:.4f}')
+              f'between {ok:.4f} and {bad:.4f}; pair dem/latticebond limits derived {fc:.4f}')
         checks.append(('DEM: derived limit outside the measured edge bracket (0)',
                        max(0.0, ok - fd, fd - bad), 0.0))
+        checks.append(('DEM: limits derived of the code outside the measured edge bracket (0)',
+                       max(0.0, ok - fc, fc - bad), 0.0))
+        # the code's Rayleigh damping ratio of the top Ritz vector against the exact amplification
+        # of the dense K and C (the dashpots of a polydisperse lattice are not proportional)
+        checks.append(('DEM: limits derived / dense-matrix derived - 1', abs(fc / fd - 1.0),
+                       0.005))
     return report(checks, fmt='.3g')
 
 

@@ -511,7 +511,7 @@ double FixSPHPredCorr::viscous_decay_rate()
   }
   const int n = (int) dof_atoms.size() * dim;
 
-  std::vector<double> vsave((size_t) nall * 3), m(n), q(n), qprev(n, 0.0), z(n), base(n, 0.0);
+  std::vector<double> vsave((size_t) nall * 3), m(n), q(n), base(n, 0.0);
   for (int i = 0; i < nall; i++)
     for (int d = 0; d < 3; d++) vsave[3 * i + d] = v[i][d];
   for (int k = 0; k < n; k++) {
@@ -535,13 +535,7 @@ double FixSPHPredCorr::viscous_decay_rate()
   viscous_operator(zero, base, zero);
   for (int k = 0; k < n; k++) base[k] /= dof_weight[k / dim];    // the raw accelerations
   // start vector: a hash of the atom ID and the component, in [-1, 1)
-  for (int k = 0; k < n; k++) {
-    uint64_t h = (uint64_t) atom->tag[dof_atoms[k / dim]] * 4 + (k % dim) + 0x9E3779B97F4A7C15ULL;
-    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-    h ^= h >> 31;
-    q[k] = 2.0 * (double) (h >> 11) * 0x1.0p-53 - 1.0;
-  }
+  for (int k = 0; k < n; k++) q[k] = SPHDEM::hash_unit(atom->tag[dof_atoms[k / dim]], k % dim);
   // put the velocities back, and the pair style's per-atom arrays with them
   auto restore = [&]() {
     for (int i = 0; i < nall; i++)
@@ -568,22 +562,13 @@ double FixSPHPredCorr::viscous_decay_rate()
   MPI_Allreduce(&qq, &qqall, 1, MPI_DOUBLE, MPI_SUM, world);
   trial_scale = (qqall > 0.0 && call[0] > 0.0) ? call[0] / sqrt(qqall / call[1]) : 1.0;
 
-  SPHDEM::LanczosTridiagonal T;
-  double beta = 0.0;
-  for (int j = 0; j < lanczos_steps; j++) {
-    viscous_operator(q, z, base);
-    for (int k = 0; k < n; k++) z[k] = -z[k];
-    const double alpha = dot(q, z);
-    for (int k = 0; k < n; k++) z[k] -= alpha * q[k] + beta * qprev[k];
-    T.alpha.push_back(alpha);
-    beta = sqrt(dot(z, z));
-    if (!(beta > 1.0e-12 * fabs(alpha))) break;    // an invariant subspace: T is exact
-    if (j + 1 < lanczos_steps) T.beta.push_back(beta);
-    for (int k = 0; k < n; k++) {
-      qprev[k] = q[k];
-      q[k] = z[k] / beta;
-    }
-  }
+  const SPHDEM::LanczosTridiagonal T = SPHDEM::lanczos(
+      n, lanczos_steps, q,
+      [&](const std::vector<double> &w, std::vector<double> &z) {
+        viscous_operator(w, z, base);
+        for (int k = 0; k < n; k++) z[k] = -z[k];
+      },
+      dot);
 
   restore();
   return MAX(T.largest(), 0.0);

@@ -33,6 +33,7 @@
 #include "pair_sph_quintic_viscous.h"
 
 #include "physics/sphdem_dem_bond.h"
+#include "physics/sphdem_lanczos.h"
 #include "physics/sphdem_predcorr.h"
 #include "sphdem_dispatch.h"
 #include "sphdem_pair_order.h"
@@ -58,9 +59,10 @@ struct dbl3 {
 
 PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
     Pair(lmp), r0_mode(R0_SUM), tol(0.01), create_flag(1), damp_bonds(0), maxbond(16), ordered(0),
-    local_every(0), fix_local(nullptr), kstiff(nullptr), epsb(nullptr), dampc(nullptr),
-    dampstyle(nullptr), bondable(nullptr), khalf(nullptr), damp_form(0), store(nullptr),
-    listfull(nullptr), nbond_d(nullptr), nmax(0), mapped_ncalls(-1), nbond_ends(0.0)
+    limits_mode(LIMITS_RULE), lanczos_steps(60), local_every(0), fix_local(nullptr),
+    kstiff(nullptr), epsb(nullptr), dampc(nullptr), dampstyle(nullptr), bondable(nullptr),
+    khalf(nullptr), damp_form(0), store(nullptr), listfull(nullptr), nbond_d(nullptr), nmax(0),
+    mapped_ncalls(-1), nbond_ends(0.0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -68,12 +70,19 @@ PairDEMLatticeBond::PairDEMLatticeBond(LAMMPS *lmp) :
   nextra = 2;
   pvector = new double[nextra];
   pvector[0] = pvector[1] = 0.0;
+  // the derivation of the limit (limits derived) sums its forces on ghosts back to the owners
+  comm_reverse = 3;
+  dem_limit = SPHDEM::TimestepLimits::NONE;
+  frozen = 0;
+  fscratch = nullptr;
+  nscratch = 0;
 }
 
 PairDEMLatticeBond::~PairDEMLatticeBond()
 {
   delete[] pvector;
   memory->destroy(nbond_d);
+  memory->destroy(fscratch);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -114,7 +123,7 @@ void PairDEMLatticeBond::allocate()
 /* ----------------------------------------------------------------------
    pair_style dem/latticebond [r0 sum|initial] [tolerance t] [bonds yes|no]
                               [damp_bonds yes|no] [maxbond N] [breaklog file]
-                              [bondlog file]
+                              [bondlog file] [limits rule|derived] [lanczos N]
 ------------------------------------------------------------------------- */
 
 void PairDEMLatticeBond::settings(int narg, char **arg)
@@ -131,6 +140,8 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
   local_every = 0;
   fix_local = nullptr;
   ordered = 0;
+  limits_mode = LIMITS_RULE;
+  lanczos_steps = 60;
   int iarg = 0;
   while (iarg < narg) {
     if (iarg + 2 > narg)
@@ -163,6 +174,21 @@ void PairDEMLatticeBond::settings(int narg, char **arg)
       bondlog = arg[iarg + 1];
     } else if (strcmp(arg[iarg], "reproducible") == 0) {
       ordered = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "limits") == 0) {
+      if (strcmp(arg[iarg + 1], "rule") == 0)
+        limits_mode = LIMITS_RULE;
+      else if (strcmp(arg[iarg + 1], "derived") == 0)
+        limits_mode = LIMITS_DERIVED;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Pair_style dem/latticebond limits must be rule or derived, got {}",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "lanczos") == 0) {
+      lanczos_steps = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (lanczos_steps < 2 || lanczos_steps > 1000)
+        error->all(FLERR, iarg + 1,
+                   "Pair_style dem/latticebond lanczos must be from 2 to 1000, got {}",
+                   lanczos_steps);
     } else if (strcmp(arg[iarg], "store/local") == 0) {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "pair_style dem/latticebond store/local", error);
@@ -492,15 +518,176 @@ void PairDEMLatticeBond::check_timestep()
         jlim = j;
       }
     }
+  dem_limit = limit;
   if (limit >= SPHDEM::TimestepLimits::NONE) return;
   if (comm->me == 0)
     utils::logmesg(lmp, "pair dem/latticebond: timestep {:.4g}, DEM limit {:.4g} (types {} {})\n",
                    update->dt, limit, ilim, jlim);
+  if (limits_mode == LIMITS_DERIVED) {
+    double omega = 0.0, zeta = 0.0;
+    int nsteps = 0;
+    dem_limit = derive_limit(omega, zeta, nsteps);
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "pair dem/latticebond: derived DEM limit {:.4g} (omega_max = {:.6g} 1/s, "
+                     "damping ratio {:.4g}, from {} Lanczos steps on the linearised forces; "
+                     "{:.4g} times the rule of thumb)\n",
+                     dem_limit, omega, zeta, nsteps, dem_limit / limit);
+    if (update->dt > dem_limit && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair dem/latticebond: timestep {:.4g} exceeds the derived DEM limit {:.4g} "
+                     "= 2 (sqrt(1 + zeta^2) - zeta) / omega_max",
+                     update->dt, dem_limit);
+    return;
+  }
   if (update->dt > limit && comm->me == 0)
     error->warning(FLERR,
                    "Pair dem/latticebond: timestep {:.4g} exceeds the DEM limit {:.4g} = 0.2 "
                    "sqrt(m_min/k_ij) (sqrt(1 + zeta^2) - zeta) of types {} {}",
                    update->dt, limit, ilim, jlim);
+}
+
+/* ----------------------------------------------------------------------
+   limits derived: the largest angular frequency omega_max of the bonds and contacts linearised
+   about the current positions, at rest (A = M^-1 K, K = -dF/dx, over the particles that an
+   integrator moves by their forces, every other atom held), by Lanczos on A in the mass inner
+   product <u, w> = sum m u.w, in which A is self-adjoint; the damping ratio of that mode,
+   zeta = y.C y / (2 omega y.M y) on its Ritz vector y (C = -dF/dv); and the velocity-Verlet
+   limit 2 (sqrt(1 + zeta^2) - zeta) / omega_max. omega_max^2 is the largest Ritz value plus its
+   residual bound. K y by central differences of this style's own forces (displacements of 1e-6
+   of the smallest radius, breaks not decided), C y by one difference in the velocities, so
+   every bond, contact, dashpot and r0 option is included. A start vector from the atom IDs:
+   any number of ranks gives the same value to round-off. Costs 2 (2 lanczos_steps + 1) force
+   evaluations of this style at setup; positions, velocities, forces and bonds are as they were
+   afterwards. Returns the limit, NONE without moving particles or stiffness.
+------------------------------------------------------------------------- */
+
+double PairDEMLatticeBond::derive_limit(double &omega, double &zeta, int &nsteps)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int dim = domain->dimension;
+  omega = zeta = 0.0;
+  nsteps = 0;
+
+  int dynbits = 0;
+  for (const auto &f : modify->get_fix_list())
+    if (f->time_integrate && !utils::strmatch(f->style, "^move")) dynbits |= f->groupbit;
+  std::vector<int> stiff(atom->ntypes + 1, 0);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) {
+      const int a = MIN(i, j), b = MAX(i, j);
+      if (setflag[a][b] && kstiff[a][b] > 0.0) stiff[i] = 1;
+    }
+  std::vector<int> dof;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & dynbits) && stiff[type[i]]) dof.push_back(i);
+  const int n = (int) dof.size() * dim;
+  std::vector<double> m(n), q(n);
+  double rloc = 1.0e300, rmin = 1.0e300;
+  for (int k = 0; k < n; k++) {
+    const int i = dof[k / dim];
+    m[k] = atom->rmass[i];
+    q[k] = SPHDEM::hash_unit(atom->tag[i], k % dim);
+    rloc = MIN(rloc, atom->radius[i]);
+  }
+  MPI_Allreduce(&rloc, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  auto dot = [&](const std::vector<double> &a, const std::vector<double> &b) {
+    double loc = 0.0, all = 0.0;
+    for (int k = 0; k < n; k++) loc += m[k] * a[k] * b[k];
+    MPI_Allreduce(&loc, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+    return all;
+  };
+  const double norm = sqrt(dot(q, q));
+  if (!(norm > 0.0) || !(rmin > 0.0) || rmin > 1.0e299) return SPHDEM::TimestepLimits::NONE;
+  for (double &e : q) e /= norm;
+  // the trial displacements: rms 1e-6 of the smallest radius
+  double qq[2] = {0.0, (double) n}, qqall[2];
+  for (int k = 0; k < n; k++) qq[0] += q[k] * q[k];
+  MPI_Allreduce(qq, qqall, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double scale = 1.0e-6 * rmin / sqrt(qqall[0] / qqall[1]);
+
+  if (nall > nscratch) {
+    nscratch = atom->nmax;
+    memory->destroy(fscratch);
+    memory->create(fscratch, nscratch, 3, "dem/latticebond:fscratch");
+  }
+  std::vector<double> xsave((size_t) nall * 3), vsave((size_t) nall * 3), fplus(n);
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) {
+      xsave[3 * i + d] = x[i][d];
+      vsave[3 * i + d] = v[i][d];
+      v[i][d] = 0.0;
+    }
+  // this style's forces on the DOFs with displacements s w (sx) or velocities s w (sv)
+  const int evsave = pass_evflag;
+  pass_evflag = 0;
+  frozen = 1;
+  auto forces = [&](const std::vector<double> &w, double sx, double sv, std::vector<double> &out) {
+    for (int a = 0; a < (int) dof.size(); a++)
+      for (int d = 0; d < dim; d++) {
+        x[dof[a]][d] = xsave[3 * dof[a] + d] + sx * w[a * dim + d];
+        v[dof[a]][d] = sv * w[a * dim + d];
+      }
+    comm->forward_comm();
+    memset(&fscratch[0][0], 0, sizeof(double) * 3 * nall);
+    prepare_step(1);
+    run_passes(nall, fscratch, nullptr);
+    if (force->newton_pair) comm->reverse_comm(this);
+    for (int a = 0; a < (int) dof.size(); a++)
+      for (int d = 0; d < dim; d++) out[a * dim + d] = fscratch[dof[a]][d];
+  };
+  // A w = -M^-1 (F(x + s w) - F(x - s w)) / (2 s)
+  auto apply = [&](const std::vector<double> &w, std::vector<double> &z) {
+    forces(w, scale, 0.0, fplus);
+    forces(w, -scale, 0.0, z);
+    for (int k = 0; k < n; k++) z[k] = -(fplus[k] - z[k]) / (2.0 * scale * m[k]);
+  };
+  std::vector<double> y;
+  const SPHDEM::LanczosTridiagonal T = SPHDEM::lanczos(n, lanczos_steps, q, apply, dot, &y);
+  nsteps = (int) T.alpha.size();
+  const double theta = T.largest();
+  const double w2 = theta + T.residual(T.vector_of(theta));
+  omega = sqrt(MAX(w2, 0.0));
+  // the damping ratio of the Ritz vector: C y = -(F(x, s y) - F(x, 0)) / s, at the speed that
+  // the trial displacement has at omega_max
+  const double yy = dot(y, y);
+  if (omega > 0.0 && yy > 0.0) {
+    const std::vector<double> zero(n, 0.0);
+    std::vector<double> cy(n), f0(n);
+    const double sv = scale * omega;
+    forces(zero, 0.0, 0.0, f0);
+    forces(y, 0.0, sv, cy);
+    for (int k = 0; k < n; k++) cy[k] = -(cy[k] - f0[k]) / (sv * m[k]);
+    zeta = MAX(dot(y, cy), 0.0) / (2.0 * omega * yy);
+  }
+  frozen = 0;
+  pass_evflag = evsave;
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) {
+      x[i][d] = xsave[3 * i + d];
+      v[i][d] = vsave[3 * i + d];
+    }
+  return SPHDEM::TimestepLimits::verlet_damped(omega, zeta);
+}
+
+int PairDEMLatticeBond::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int d = 0; d < 3; d++) buf[m++] = fscratch[i][d];
+  return m;
+}
+
+void PairDEMLatticeBond::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int d = 0; d < 3; d++) fscratch[list[k]][d] += buf[m++];
 }
 
 void PairDEMLatticeBond::create_bonds()
@@ -727,6 +914,15 @@ void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrDa
   const int form = damp_bonds ? damp_form : (int) DEMBondLaw::DAMP_NONE;
   constexpr int DN = DEMBondLaw::DAMP_NONE, DE = DEMBondLaw::DAMP_ESYS, DR = DEMBondLaw::DAMP_RATIO,
                 DM = SPHDEM::DAMP_MIXED;
+  if (order == 1 && frozen) {
+    // the derivation of the limit (derive_limit): forces, no decisions, no tallies
+    SPHDEM::dispatch(
+        [&](auto D) {
+          bond_loop<0, 0, 1, D(), 0, 1>(from, to, f, thr, brk);
+        },
+        Values<DN, DE, DR, DM>{}, form);
+    return;
+  }
   if (order == 1) {
     // decisions and forces in one pass
     SPHDEM::dispatch(
@@ -738,7 +934,7 @@ void PairDEMLatticeBond::bond_pass(int mode, int from, int to, double **f, ThrDa
     return;
   }
   // newton off, or reproducible yes (every bond end its own force): first the decisions
-  if (mode & PASS_DECIDE)
+  if ((mode & PASS_DECIDE) && !frozen)
     SPHDEM::dispatch(
         [&](auto NP) {
           bond_loop<0, 0, NP(), DN, 1, 0>(from, to, f, thr, brk);
@@ -897,24 +1093,34 @@ void PairDEMLatticeBond::read_restart(FILE *fp)
 
 void PairDEMLatticeBond::write_restart_settings(FILE *fp)
 {
-  const int n[4] = {r0_mode, create_flag, damp_bonds, maxbond};
-  fwrite(n, sizeof(int), 4, fp);
+  const int n[6] = {r0_mode, create_flag, damp_bonds, maxbond, limits_mode, lanczos_steps};
+  fwrite(n, sizeof(int), 6, fp);
   fwrite(&tol, sizeof(double), 1, fp);
 }
 
 void PairDEMLatticeBond::read_restart_settings(FILE *fp)
 {
-  int n[4];
+  int n[6];
   if (comm->me == 0) {
-    utils::sfread(FLERR, n, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, n, sizeof(int), 6, fp, nullptr, error);
     utils::sfread(FLERR, &tol, sizeof(double), 1, fp, nullptr, error);
   }
-  MPI_Bcast(n, 4, MPI_INT, 0, world);
+  MPI_Bcast(n, 6, MPI_INT, 0, world);
   MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
   r0_mode = n[0];
   create_flag = n[1];
   damp_bonds = n[2];
   maxbond = n[3];
+  limits_mode = n[4];
+  lanczos_steps = n[5];
+}
+
+// dem_limit: the DEM limit of the last setup (derived with limits derived, else the rule)
+void *PairDEMLatticeBond::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "dem_limit") == 0) return (void *) &dem_limit;
+  return nullptr;
 }
 
 void *PairDEMLatticeBond::extract_peratom(const char *str, int &ncol)

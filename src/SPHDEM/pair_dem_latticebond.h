@@ -39,7 +39,10 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
   void *extract_peratom(const char *, int &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // reproducible yes: the same result on any number of ranks (sphdem_pair_order.h)
@@ -54,6 +57,7 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
 
  protected:
   enum { R0_SUM = 0, R0_INITIAL = 1 };
+  enum { LIMITS_RULE = 0, LIMITS_DERIVED = 1 };
   // damping styles: SPHDEM::DEMBondLaw::DAMP_NONE, DAMP_ESYS, DAMP_RATIO
   enum { DAMP_NONE = 0, DAMP_ESYS = 1, DAMP_RATIO = 2 };
 
@@ -63,7 +67,9 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   int create_flag;    // form bonds at the first setup
   int damp_bonds;     // damp every intact bond, not only touching pairs
   int maxbond;
-  int ordered;    // reproducible yes: full list sorted by ID, each atom its own forces
+  int ordered;          // reproducible yes: full list sorted by ID, each atom its own forces
+  int limits_mode;      // LIMITS_DERIVED: the DEM limit from the linearised forces as well
+  int lanczos_steps;    // Lanczos steps of that derivation
   std::string breaklog, bondlog;
   // store/local ID N: the breaks as local output through LAMMPS's fix STORE/LOCAL (dump local)
   std::string local_id;
@@ -115,6 +121,14 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   void check_particles();
   void create_bonds();
   void check_timestep();
+
+  // limits derived (check_timestep): the limit of velocity Verlet on the linearised bond and
+  // contact forces about the current positions, at rest; the step's limit for extract()
+  double dem_limit;
+  int frozen;           // the passes apply forces but decide no break (the derivation)
+  double **fscratch;    // the derivation's forces (local and ghost rows)
+  int nscratch;
+  double derive_limit(double &omega, double &zeta, int &nsteps);
   void map_if_stale();
   void map_partners();
   void set_pvector();

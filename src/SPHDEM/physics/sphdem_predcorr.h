@@ -90,6 +90,9 @@ struct TimestepLimits {
   }
   static double dem(double mmin, double kmax);
   static double dem_damped(double mmin, double kmax, double zeta);
+  // velocity Verlet on a damped spring, angular frequency omega (1/s), damping ratio zeta
+  static double verlet_damped(double omega, double zeta);
+  static double damping_factor(double zeta);
 };
 
 }    // namespace SPHDEM
@@ -108,10 +111,21 @@ inline double SPHDEM::TimestepLimits::dem(double mmin, double kmax)
 // is stable for omega dt < 2 (sqrt(1 + zeta^2) - zeta); the undamped limit scales by that factor
 // (measured in examples/stability: unstable at zeta = 1.5 at the undamped limit, stable with the
 // factor up to zeta = 30)
-inline double SPHDEM::TimestepLimits::dem_damped(double mmin, double kmax, double zeta)
+inline double SPHDEM::TimestepLimits::damping_factor(double zeta)
 {
   const double z = zeta > 0.0 ? zeta : 0.0;
-  return dem(mmin, kmax) * (std::sqrt(1.0 + z * z) - z);
+  return std::sqrt(1.0 + z * z) - z;
+}
+inline double SPHDEM::TimestepLimits::dem_damped(double mmin, double kmax, double zeta)
+{
+  return dem(mmin, kmax) * damping_factor(zeta);
+}
+// the derived DEM limit (doc/Howto_stability.rst sec. 6): the mode of largest omega, with the
+// damping ratio zeta it has, on velocity Verlet: dt <= 2 (sqrt(1 + zeta^2) - zeta) / omega,
+// no safety factor
+inline double SPHDEM::TimestepLimits::verlet_damped(double omega, double zeta)
+{
+  return omega > 0.0 ? 2.0 * damping_factor(zeta) / omega : NONE;
 }
 
 #endif
