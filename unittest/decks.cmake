@@ -341,3 +341,16 @@ add_test(NAME deck.packing.data COMMAND ${SPHDEM_PYTHON} ${_ex}/packing/check_da
 set_tests_properties(deck.packing.data PROPERTIES LABELS "deck;dem;reproducibility")
 add_test(NAME deck.packing.check_data COMMAND ${SPHDEM_PYTHON} ${_ex}/packing/test_check_data.py)
 set_tests_properties(deck.packing.check_data PROPERTIES LABELS "python;dem")
+
+# 3D pure shear between servo walls (issue 20, in.pure_shear_3d, frame of DEM planes, creep
+# loads): mu from the walls (KAU13's method) within the issue's 5%, and from inside the fluid
+# (velocity gradient and virial stress of the central block) within 1%, plane strain (4 mu rate)
+# and axisymmetric extension (3 mu rate); N = 10; measured -1.2% / +0.02% (plane) and -4.0% /
+# -0.13% (axi); the same final state on 1 and 2 ranks (reproducible yes)
+foreach(m plane axi)
+  sphdem_deck_test(NAME pure_shear_3d_${m} DIR examples/pure_shear INPUT in.pure_shear_3d
+    VARS mode ${m} repro yes ALLOW_WARNINGS
+    CHECK ${SPHDEM_PYTHON} ${_ex}/pure_shear/check_pure_shear_3d.py . --tol 0.05 --tol-int 0.01
+    COMPARE ps3_final.dump
+    LABELS coupled 3d)
+endforeach()
