@@ -290,20 +290,48 @@ sphdem_deck_test(NAME inclusion_rigid_body DIR examples/inclusion INPUT in.rigid
   LABELS "coupled;interface")
 
 # A bonded DEM disk settling through the fluid (issue 22): periodic square array, R = 4 dx, the
-# extrapolated boundary with density diffusion 0.1: terminal speed within 5% of the array's
-# (Sangani & Acrivos), no fluid particle inside the disk, density error below 1% (measured 0.8%,
-# 0.70%); at this coarse R the speed varies by 2% between the halves of the window (bound 5%; the
-# README gives R = 8 dx)
+# extrapolated boundary with density diffusion 0.1, Re 0.005 (Stokes), one diffusion time: the
+# terminal speed within 5% of the array's with the factor (1 - phi)^-2 of the deck's header
+# (measured +1.6%), steady to 1% (0.03%), no fluid particle inside the disk, density error below
+# 1% (0.14%). Longer runs drift (README, "The reference"): not covered here
 sphdem_deck_test(NAME settling DIR examples/settling INPUT in.settling
-  VARS Rdx 4 bnd adami ddiff 0.1 ALLOW_WARNINGS
-  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.05 --tol-rho 0.01
+  VARS Rdx 4 bnd adami ddiff 0.1 tvisc 1 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.01 --tol-rho 0.01
   LABELS "coupled;interface")
 # the same disk as one LAMMPS rigid body (fix rigid, RIGID package; no bonds): the coupled style's
-# forces on its particles move it (measured U/U0 0.996, steady to 0.12%, density error 0.73%)
+# forces on its particles move it (measured U/U_ref 1.016, steady to 0.03%, density error 0.14%)
 sphdem_deck_test(NAME settling_rigid DIR examples/settling INPUT in.settling
-  VARS Rdx 4 bnd adami ddiff 0.1 body rigid ALLOW_WARNINGS
-  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.05 --tol-rho 0.01
+  VARS Rdx 4 bnd adami ddiff 0.1 body rigid tvisc 1 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.01 --tol-rho 0.01
   LABELS "coupled;interface")
+# the reference itself: the same disk in cells of L = 5, 8 and 12 R (area fraction 0.13 to 0.023)
+# must give the same U/U_ref (spread within 3%; measured +2.6%, +1.6%, +1.2%). Without the factor
+# (1 - phi)^-2 the same runs spread by 30% (+35%, +13%, +6%)
+set(_settling_cells)
+foreach(lf 5 8 12)
+  sphdem_deck_test(NAME settling_L${lf} DIR examples/settling INPUT in.settling
+    VARS Rdx 4 bnd adami ddiff 0.1 body rigid tvisc 1 Lfac ${lf} NPS 1 ALLOW_WARNINGS
+    LABELS "coupled;interface")
+  list(APPEND _settling_cells "${CMAKE_BINARY_DIR}/decks/settling_L${lf}_np1")
+endforeach()
+add_test(NAME deck.settling.reference_L
+  COMMAND ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py ${_settling_cells} --tol-u 0.05
+          --tol-spread 0.03)
+set_tests_properties(deck.settling.reference_L PROPERTIES
+  FIXTURES_REQUIRED "settling_L5_np1;settling_L8_np1;settling_L12_np1" LABELS "deck;coupled;interface")
+
+# 3D (issue 20): a DEM sphere (one rigid body) settling in a periodic simple cubic array, R = 4 dx,
+# L = 5 R, Re 0.005: SPH-type coupling (Adami) within 5% of the array's terminal speed (measured
+# +2.7%; +1.1% at R = 5 dx, README), on 1 and 2 ranks; DEM-type coupling at R = 3 dx (measured
+# -1.2%)
+sphdem_deck_test(NAME settling_3d DIR examples/settling INPUT in.settling_3d
+  VARS Rdx 4 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.01 --tol-rho 0.01
+  LABELS "coupled;interface;3d")
+sphdem_deck_test(NAME settling_3d_dem DIR examples/settling INPUT in.settling_3d
+  VARS Rdx 3 coupling dem NPS 1 ALLOW_WARNINGS
+  CHECK ${SPHDEM_PYTHON} ${_ex}/settling/check_settling.py . --tol-u 0.05 --tol-steady 0.01 --tol-rho 0.01
+  LABELS "coupled;interface;3d")
 
 # a fluid column on a bonded DEM plate (DEM-type coupling): no penetration, the wall carries
 # plate + fluid within 1%, interior pressure gradient within 3% of rho0 g
