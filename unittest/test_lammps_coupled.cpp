@@ -216,3 +216,36 @@ TEST(Coupled, AdamiMotionLinearFollowsRigidRotation)
   EXPECT_LT(rotation_strain("coupled", "linear", "on", true), 1e-7) << "after read_restart";
   EXPECT_GT(rotation_strain("coupled", "particle", "on", true), 1e-2) << "after read_restart";
 }
+
+// fix sph/predcorr adapt takes the DEM limit of pair dem/latticebond as well: with bonds so stiff
+// that it lies below the fluid's limits (k 1e10: the rule 0.2 sqrt(m/k_ij) (sqrt(1 + z^2) - z),
+// m = 2700 pi (0.5 mm)^2 kg/m, k_ij = k 1e-3/2 N/m, zeta 0.3), the adapted step is S times it
+// (the rule, or the derived limit with limits derived); with soft bonds the fluid's limit sets it
+TEST(Coupled, AdaptiveStepTakesTheDEMLimit)
+{
+  const double m = 2700.0 * M_PI * 0.25e-6;
+  for (const std::string &kw : {std::string(""), std::string(" limits derived")}) {
+    for (const double k : {1.0e10, 1.0e6}) {
+      Lammps L;
+      auto c = mixed_box("sph", "on");
+      c[c.size() - 1] = fmt::format("pair_coeff 2 2 dem/latticebond {} 0.5 zeta 0.3", k);
+      c[c.size() - 5] = "pair_style hybrid/overlay sph-dem/coupled dem/latticebond" + kw;
+      L.cmds(c);
+      L.cmds({"fix int fluid sph/predcorr adapt 1 0.5 check none", "fix dem dem nve",
+              "timestep 1e-7", "run 2 post no"});
+      int dim = 0;
+      auto *dem = L.lmp->force->pair_match("dem/latticebond", 1, 0);
+      ASSERT_NE(dem, nullptr);
+      const double demlim = *(double *) dem->extract("dem_limit", dim);
+      const double rule = 0.2 * std::sqrt(m / (k * 0.5e-3)) * (std::sqrt(1.09) - 0.3);
+      if (kw.empty()) EXPECT_NEAR(demlim, rule, 1e-12 * rule);
+      const double fluid = L.eval("f_int[4]");
+      EXPECT_DOUBLE_EQ(L.eval("dt"), 0.5 * std::min(fluid, demlim)) << kw << " k " << k;
+      if (k > 1.0e9) {
+        EXPECT_LT(demlim, fluid);
+      } else {
+        EXPECT_GT(demlim, fluid);
+      }
+    }
+  }
+}

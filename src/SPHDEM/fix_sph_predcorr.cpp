@@ -20,6 +20,7 @@
 #include "pair.h"
 #include "update.h"
 
+#include "pair_dem_latticebond.h"
 #include "pair_sph_quintic_viscous.h"
 #include "physics/sphdem_lanczos.h"
 #include "physics/sphdem_predcorr.h"
@@ -306,7 +307,8 @@ void FixSPHPredCorr::post_force(int /*vflag*/)
    adapt N S: every N steps (on the steps divisible by N, so that a restarted run keeps the
    schedule) the step becomes S times the smallest limit at the current state: CFL with the
    largest speed now, force with this step's accelerations, viscous (the derived one of the last
-   setup with limits derived, else the rule with the current densities), at most dtmax. The
+   setup with limits derived, else the rule with the current densities), the DEM limit that pair
+   dem/latticebond found at its last setup, at most dtmax. The
    change comes after the corrector, where the state is y_{n+1} and the stored rates are those of
    step n+1/2: the next predictor takes its half step of the new length with them, which keeps
    the scheme second order (physics/sphdem_predcorr.h). As fix dt/reset: the elapsed time is
@@ -320,7 +322,15 @@ void FixSPHPredCorr::end_of_step()
   rule_limits(global);
   if (global[3] == 0.0) return;
   for (int k = 0; k < 3; k++) limits[k] = global[k];
-  const double lim = limits[3] = smallest_limit();
+  limits[3] = smallest_limit();
+  // and the DEM limit of pair dem/latticebond (its rule of thumb, or its derived limit with
+  // limits derived), of its last setup
+  double lim = limits[3];
+  if (auto *dem = PairDEMLatticeBond::find(lmp)) {
+    int dim = 0;
+    const auto *dl = (const double *) dem->extract("dem_limit", dim);
+    if (dl) lim = MIN(lim, *dl);
+  }
   if (!(lim < TimestepLimits::NONE)) return;
   double dt = adapt_safety * lim;
   if (adapt_dtmax > 0.0) dt = MIN(dt, adapt_dtmax);
