@@ -490,12 +490,20 @@ void PairDEMLatticeBond::setup()
    setup, a warning above it
 ------------------------------------------------------------------------- */
 
+// the group bits of the fixes that integrate particles by their forces (fix move prescribes
+// motion: its particles are held as far as the limits go)
+int PairDEMLatticeBond::force_integrated_groupbits() const
+{
+  int bits = 0;
+  for (const auto &f : modify->get_fix_list())
+    if (f->time_integrate && !utils::strmatch(f->style, "^move")) bits |= f->groupbit;
+  return bits;
+}
+
 void PairDEMLatticeBond::check_timestep()
 {
   // only particles that an integrator moves by their forces count: fix move prescribes motion
-  int dynbits = 0;
-  for (const auto &f : modify->get_fix_list())
-    if (f->time_integrate && !utils::strmatch(f->style, "^move")) dynbits |= f->groupbit;
+  const int dynbits = force_integrated_groupbits();
   const int n = atom->ntypes;
   std::vector<double> mloc(n + 1, 1.0e300), mmin(n + 1, 1.0e300);
   for (int i = 0; i < atom->nlocal; i++)
@@ -574,9 +582,7 @@ double PairDEMLatticeBond::derive_limit(double &omega, double &zeta, int &nsteps
   omega = zeta = 0.0;
   nsteps = 0;
 
-  int dynbits = 0;
-  for (const auto &f : modify->get_fix_list())
-    if (f->time_integrate && !utils::strmatch(f->style, "^move")) dynbits |= f->groupbit;
+  const int dynbits = force_integrated_groupbits();
   std::vector<int> stiff(atom->ntypes + 1, 0);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) {
@@ -1132,7 +1138,8 @@ void *PairDEMLatticeBond::extract_peratom(const char *str, int &ncol)
 
 double PairDEMLatticeBond::memory_usage()
 {
-  return (double) nmax * sizeof(double) + (double) bonds.capacity() * sizeof(BondRef) +
+  return (double) nmax * sizeof(double) + (double) nscratch * 3 * sizeof(double) +
+      (double) bonds.capacity() * sizeof(BondRef) +
       (double) (cfirst.capacity() + cneigh.capacity() + breaks.owner.capacity()) * sizeof(int) +
       (double) breaks.rec.capacity() * sizeof(double);
 }

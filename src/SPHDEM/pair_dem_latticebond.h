@@ -129,6 +129,7 @@ class PairDEMLatticeBond : public Pair, public SPHDEMPasses {
   double **fscratch;    // the derivation's forces (local and ghost rows)
   int nscratch;
   double derive_limit(double &omega, double &zeta, int &nsteps);
+  int force_integrated_groupbits() const;
   void map_if_stale();
   void map_partners();
   void set_pvector();
