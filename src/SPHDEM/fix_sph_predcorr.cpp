@@ -42,8 +42,9 @@ using SPHDEM::TimestepLimits;
 FixSPHPredCorr::FixSPHPredCorr(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), move_flag(1), check_mode(CHECK_WARN), limits_mode(LIMITS_RULE),
     lanczos_steps(60), verlet_group(-1), adapt_every(0), adapt_safety(1.0), adapt_dtmax(0.0),
-    rederive_every(0), prev_valid(0), state(nullptr), sph(nullptr), derived_viscous(0.0),
-    setup_derived(0.0), fscratch(nullptr), drhoscratch(nullptr), nscratch(0), trial_scale(1.0)
+    rederive_every(0), prev_valid(0), state(nullptr), sph(nullptr), dem(nullptr),
+    derived_viscous(0.0), setup_derived(0.0), fscratch(nullptr), drhoscratch(nullptr), nscratch(0),
+    trial_scale(1.0)
 {
   if (atom->rho_flag != 1 || !atom->rho || !atom->drho)
     error->all(FLERR,
@@ -186,6 +187,7 @@ void FixSPHPredCorr::init()
     error->all(FLERR,
                "Fix sph/predcorr needs pair_style sph/quintic/viscous or sph-dem/coupled "
                "(alone or in a hybrid)");
+  dem = PairDEMLatticeBond::find(lmp);
 }
 
 void FixSPHPredCorr::reset_dt()
@@ -326,7 +328,7 @@ void FixSPHPredCorr::end_of_step()
   // and the DEM limit of pair dem/latticebond (its rule of thumb, or its derived limit with
   // limits derived), of its last setup
   double lim = limits[3];
-  if (auto *dem = PairDEMLatticeBond::find(lmp)) {
+  if (dem) {
     int dim = 0;
     const auto *dl = (const double *) dem->extract("dem_limit", dim);
     if (dl) lim = MIN(lim, *dl);

@@ -66,6 +66,8 @@ class FixSPHPredCorr : public Fix {
   int prev_valid;         // the stored rates of the previous step are valid
   double **state;
   class PairSPHQuinticViscous *sph;
+  class PairDEMLatticeBond
+      *dem;    // the run's pair dem/latticebond (adapt takes its limit), or null
   // global vector: 1-5 the time-step limits (stored at setup), 6-9 the fluid state (computed
   // on request: mass, kinetic energy, largest |rho/rho0 - 1|, largest speed), 10 the derived
   // viscous limit (stored at setup)

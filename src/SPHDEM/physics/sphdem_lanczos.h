@@ -119,7 +119,8 @@ struct LanczosTridiagonal {
    and is overwritten. At most steps steps; it stops early on an invariant subspace (T is
    then exact). Returns T; with ritz non-null, a second pass of the same recurrence (the same
    operations, so the same q_j) forms there the Ritz vector of T's largest eigenvalue,
-   sum_j s_j q_j, unit in dot, at the cost of as many more applications of A.
+   sum_j s_j q_j (unit in dot as far as the q_j stay orthonormal), at the cost of as many more
+   applications of A.
 ------------------------------------------------------------------------- */
 
 template <class Apply, class Dot>
