@@ -370,6 +370,21 @@ set_tests_properties(deck.packing.data PROPERTIES LABELS "deck;dem;reproducibili
 add_test(NAME deck.packing.check_data COMMAND ${SPHDEM_PYTHON} ${_ex}/packing/test_check_data.py)
 set_tests_properties(deck.packing.check_data PROPERTIES LABELS "python;dem")
 
+# 3D boudinage (issue 20, in.boudinage3d: a bonded sphere layer in the SPH matrix, six servo
+# walls), mu 0.5, to eps_zz 0.15, one rank: the lateral walls follow their servo law, biaxial
+# extension stays symmetric and the uniaxial mode's y walls stay put, the column keeps its
+# volume within 5%, and the layer's damage lies in bands across x only (uniaxial: one set of
+# necks) or across x and y (biaxial: two orthogonal sets), significance > 1 against the damage
+# shuffled among the spheres (README); and the band analysis on synthetic layers
+foreach(m uniaxial biaxial)
+  sphdem_deck_test(NAME boudinage3d_${m} DIR examples/boudinage3d INPUT in.boudinage3d NPS 1
+    VARS mode ${m} mu 0.5 strain 0.15 ALLOW_WARNINGS
+    CHECK ${SPHDEM_PYTHON} ${_ex}/boudinage3d/check_boudinage3d.py . --mode ${m} --bands
+    LABELS coupled 3d)
+endforeach()
+add_test(NAME deck.boudinage3d.analyse COMMAND ${SPHDEM_PYTHON} ${_ex}/boudinage3d/test_analyse.py)
+set_tests_properties(deck.boudinage3d.analyse PROPERTIES LABELS "python;3d")
+
 # 3D pure shear between servo walls (issue 20, in.pure_shear_3d, frame of DEM planes, creep
 # loads): mu from the walls (KAU13's method) within the issue's 5%, and from inside the fluid
 # (velocity gradient and virial stress of the central block) within 1%, plane strain (4 mu rate)
