@@ -10,9 +10,10 @@ From bd3_history.dat (wall positions and loads) over the second half of the run:
     gain, within 2% of the target on average (P and the gain from bd3_meta.dat);
   * mode: biaxial, the x and y extensions agree within 5% of their mean at the end; uniaxial,
     the y walls did not move;
-  * volume: the column's volume (the three wall gaps) stays within 5% of its start: the matrix
-    is weakly compressible (Morris' rule, c0^2 = 100 sigma / rho0: a density change of
-    p / (rho0 c0^2), 3% at the 24 Pa mean pressure that uniaxial runs reach).
+  * matrix: its mean density stays within 2% of its start in every frame (Morris' rule,
+    c0^2 = 100 sigma / rho0, keeps density changes near 1%). The column's volume (the three wall
+    gaps) is printed, not checked: it also falls as the matrix flows into the pores and necks of
+    the damaged layer (the matrix particles inside the layer at the end are printed too).
 With --bands, from the dump's last frame (analyse.py): the damage of the layer is ordered in
 bands across x (significance sx > 1: p < 0.01 against the same damage shuffled among the
 spheres), and across y as well in biaxial extension (sy > 1) but not in uniaxial (sy below sx/2):
@@ -70,8 +71,16 @@ def main():
     else:
         checks.append(('uniaxial: the y gap moved by (m)', float(np.max(np.abs(Y - Y[0]))), 0.0))
     vol = X * Y * H
-    checks.append(('volume: largest |V / V0 - 1|', float(np.max(np.abs(vol / vol[0] - 1.0))),
-                   0.05))
+    frames = list(sphdem.iter_dump(os.path.join(a.rundir, 'dump.boudinage3d')))
+    rho = [np.mean(np.asarray(f['c_rhoa'], float)[np.asarray(f['type']) == 1]) for f in frames]
+    f1 = frames[-1]
+    typ, z = np.asarray(f1['type']), np.asarray(f1['z'], float)
+    zl = z[typ == 2]
+    inside = int(np.sum((typ == 1) & (z > np.percentile(zl, 5)) & (z < np.percentile(zl, 95))))
+    print(f'column volume V / V0 - 1 = {vol[-1] / vol[0] - 1.0:+.4f}; matrix particles inside '
+          f'the layer (between its 5th and 95th z percentiles) at the end: {inside}')
+    checks.append(('matrix: largest |mean rho / mean rho(0) - 1| over the frames',
+                   float(np.max(np.abs(np.asarray(rho) / rho[0] - 1.0))), 0.02))
     if a.bands:
         r = analyse.analyse(a.rundir)[-1]
         print(f"damage at eps_zz {r['ezz']:.3f}: mean {r['damage']:.3f}; bands across x: "
