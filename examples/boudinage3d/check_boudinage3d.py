@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Checks of one in.boudinage3d run (issue 20): the walls did what the mode asks, the column kept
-its volume, and the layer's damage is ordered as the mode's extension orders it.
+"""Checks of one in.boudinage3d run (issue 20): the walls did what the mode asks, the matrix kept
+its density, and the layer's damage is ordered as the mode's extension orders it.
 
     check_boudinage3d.py RUNDIR --mode biaxial|uniaxial [--bands]
 
