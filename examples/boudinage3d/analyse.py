@@ -7,15 +7,20 @@ A boudin is a connected cluster of the layer (type 2) through intact bonds (the 
 bonds.dat, less those broken by the frame's step, breaks.dat); fragments of fewer than
 --min-size spheres (default 20) are chips, not boudins. For every dump frame: step, time, the
 wall strains eps_xx, eps_yy (W/W0 - 1) and eps_zz (1 - H/H0), the broken bonds, the boudin count,
-and the two numbers that tell the sets of necks apart:
+the shapes of the boudins, and the order of the layer's damage:
   nx, ny  the boudins met along a line parallel to x (y): the distinct boudins among the spheres
           of a strip one diameter wide along x (y), the mean over strips across the central 80%
-          of the layer. A set of necks across x makes nx > 1; uniaxial extension along x gives
-          nx > 1 and ny = 1, equal biaxial extension nx and ny alike and > 1 (chocolate tablet).
+          of the layer (1 while the layer is one cluster);
   Lx, Ly  the boudins' mean extent along x and y (the range of their spheres' positions, each
-          boudin weighted by its size), over the layer's current width along that axis.
+          boudin weighted by its size), over the layer's current width along that axis;
+  damage  the mean over the spheres of the fraction of their bonds that is broken;
+  cx, cy, sx, sy, necks_x, necks_y   the damage's bands across x and y (damage_bands): contrast,
+          significance (> 1: bands at p < 0.01) and necks. These tell the sets of necks apart
+          while the layer stays one cluster: uniaxial extension along x gives bands across x
+          only, equal biaxial extension across both axes (chocolate tablet).
 --png draws the layer from above (x-y) at three strains (a quarter, a half and all of the run),
-every boudin in its own colour, chips dark grey. Uses the sphdem package (python/sphdem).
+every boudin in its own colour, chips dark grey, and each sphere's damage. Uses the sphdem
+package (python/sphdem).
 """
 import argparse
 import os
@@ -68,12 +73,8 @@ def extents(x, y, labels, boudin):
 def damage(ids, formed, intact):
     """Damage of every sphere: the fraction of the bonds it formed that are broken (0 for a
     sphere that formed none)."""
-    pos = {int(i): k for k, i in enumerate(ids)}
-    n0 = np.zeros(len(ids))
-    n = np.zeros(len(ids))
-    for arr, cnt in ((formed, n0), (intact, n)):
-        idx = np.array([pos.get(int(i), -1) for i in np.asarray(arr).ravel()], dtype=np.int64)
-        np.add.at(cnt, idx[idx >= 0], 1.0)
+    n0 = sphdem.bond_counts(ids, formed).astype(float)
+    n = sphdem.bond_counts(ids, intact)
     return np.where(n0 > 0, 1.0 - n / np.maximum(n0, 1.0), 0.0)
 
 

@@ -11,7 +11,7 @@ the check scripts), :mod:`~sphdem.runs` (deck runs, several at a time), :mod:`~s
 (snapshots, panel rows, line plots).
 """
 from .checks import report
-from .clusters import cluster_labels, cluster_sizes, count_clusters
+from .clusters import bond_counts, cluster_labels, cluster_sizes, count_clusters
 from .crack import (aspect_ratio, break_through_time, crack_length, crack_opening, crack_tip,
                     tip_depth, tip_history)
 from .dump import Frame, iter_dump, read_dump
@@ -25,7 +25,7 @@ __version__ = '0.1.0'
 
 __all__ = ['Frame', 'iter_dump', 'read_dump',
            'read_breaklog', 'read_bondlog', 'read_history', 'read_ave_time', 'intact_bonds',
-           'cluster_labels', 'cluster_sizes', 'count_clusters',
+           'cluster_labels', 'cluster_sizes', 'count_clusters', 'bond_counts',
            'wall_gap', 'engineering_strain', 'true_strain', 'strain_rate',
            'crack_tip', 'tip_history', 'tip_depth', 'crack_length', 'break_through_time',
            'crack_opening', 'aspect_ratio',

@@ -12,7 +12,7 @@ jumping; a few rounds (about log of the longest chain) suffice.
 """
 import numpy as np
 
-__all__ = ['cluster_labels', 'count_clusters', 'cluster_sizes']
+__all__ = ['cluster_labels', 'count_clusters', 'cluster_sizes', 'bond_counts']
 
 
 def _edges(ids, bonds):
@@ -80,3 +80,10 @@ def count_clusters(ids, bonds, min_size=1):
     sizes = cluster_sizes(ids, bonds)
     sizes = sizes[sizes >= min_size]
     return int(len(sizes)), sizes
+
+
+def bond_counts(ids, bonds):
+    """Number of bonds of every atom in ``ids`` (same order), counting the bonds with both ends
+    in ``ids`` (as the clusters do)."""
+    ids, a, c = _edges(ids, bonds)
+    return np.bincount(np.concatenate([a, c]), minlength=len(ids))
